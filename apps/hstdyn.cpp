@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <unistd.h>
@@ -16,7 +17,7 @@
 #include "hstdyn/io/report.hpp"
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/io/sinks.hpp"
-#include "hstdyn/io/timeseries_csv.hpp"
+#include "hstdyn/io/timeseries_file.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "output_dir.hpp"
 
@@ -31,9 +32,15 @@ int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets,
   cli::StagedDir dir(out, force);  // refuses a non-empty directory before any work
   Simulation sim(sc);              // bad settings found here leave nothing behind either
   const fs::path staging = dir.begin();
-  CsvSink csv(staging / "timeseries.csv");
+  const bool npy = sc.output.format == TimeseriesFormat::npy;
+  const std::string series = npy ? "timeseries.npy" : "timeseries.csv";
+  std::unique_ptr<SampleSink> file;
+  if (npy)
+    file = std::make_unique<NpySink>(staging / series);
+  else
+    file = std::make_unique<CsvSink>(staging / series);
   StatsSink stats;
-  TeeSink tee(csv, stats);
+  TeeSink tee(*file, stats);
   const bool tty = ::isatty(STDERR_FILENO);
   auto progress = [&](double f) {
     if (tty) std::fprintf(stderr, "\rhstdyn: %5.1f %%", 100 * f);
@@ -44,7 +51,7 @@ int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets,
   cli::write_file_atomically(staging / "scenario.yaml", dump_scenario_yaml(sc));
   dir.commit();
 
-  std::printf("hstdyn: wrote %s/{timeseries.csv,summary.json,scenario.yaml}\n", out.c_str());
+  std::printf("hstdyn: wrote %s/{%s,summary.json,scenario.yaml}\n", out.c_str(), series.c_str());
   std::printf("  %ld samples at %g Hz over %g s, %zu channels; run-in from %.3f s not written\n",
               r.samples, sc.output.sample_rate, r.t_end, sim.channels().size(), r.t_start);
   std::printf("  solver: %ld steps, %ld rhs evaluations; wall %.3f s, real-time factor %.1f\n",
@@ -81,7 +88,7 @@ int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& set
 int cmd_spectrum(const fs::path& file, const std::string& channel, bool envelope,
                  const std::string& band, std::size_t nperseg, bool use_welch, double segment_s,
                  const fs::path& out) {
-  const TimeSeries ts = read_timeseries_csv(file, channel);
+  const TimeSeries ts = read_timeseries(file, channel);
   const double fs = ts.sample_rate;
   if (nperseg == 0) nperseg = std::min<std::size_t>(4096, ts.values.size());
   const auto segment = static_cast<std::size_t>(std::llround(segment_s * fs));
@@ -138,7 +145,7 @@ int main(int argc, char** argv) {
   std::size_t nperseg = 0;  // 0: 4096 or the whole series if shorter
   double segment_s = 0;     // 0: one spectrum of the whole record
 
-  auto* run = app.add_subcommand("run", "run a scenario and write timeseries.csv, summary.json, scenario.yaml");
+  auto* run = app.add_subcommand("run", "run a scenario and write timeseries.csv (or .npy), summary.json, scenario.yaml");
   run->add_option("scenario", scenario, "scenario file (YAML)")->required();
   run->add_option("--set", sets, "override a scenario key: KEY=VALUE (repeatable)");
   run->add_option("--out", out, "output directory")->required();
@@ -153,8 +160,8 @@ int main(int argc, char** argv) {
   trk->add_option("--set", sets, "override a scenario key: KEY=VALUE (repeatable)");
   trk->add_option("--out", out, "output CSV file")->required();
 
-  auto* spec = app.add_subcommand("spectrum", "spectrum of one channel of a timeseries.csv");
-  spec->add_option("timeseries", series, "timeseries.csv written by hstdyn run")->required();
+  auto* spec = app.add_subcommand("spectrum", "spectrum of one channel of a timeseries.csv or timeseries.npy");
+  spec->add_option("timeseries", series, "timeseries.csv or timeseries.npy written by hstdyn run")->required();
   spec->add_option("--channel", channel, "channel name, e.g. axlebox1_az")->required();
   spec->add_flag("--envelope", envelope, "squared envelope spectrum (needs --band)");
   spec->add_option("--band", band, "demodulation band LO:HI, Hz");

@@ -1,5 +1,5 @@
 // Benchmarks: the right-hand side's cost, and whole runs (real-time factor = simulated seconds per
-// wall second, CSV written). Run: build/bench/hstdyn_bench [--benchmark_filter=...]
+// wall second, with the time series written as CSV, as .npy, or not at all). Run: build/bench/hstdyn_bench [--benchmark_filter=...]
 // scripts/bench.sh adds the SciPy reference's time on the same work.
 
 #include <chrono>
@@ -62,17 +62,23 @@ double rhs_seconds(const Simulation& sim) {
 // A whole run; reports the real-time factor (simulated seconds, run-in included, per wall second)
 // and the share of the wall time spent in the right-hand side (its evaluations, by the integrator and
 // for the outputs, times its cost).
-void run_case(benchmark::State& state, const std::vector<std::string>& sets, bool csv) {
+enum class Output { none, csv, npy };
+
+void run_case(benchmark::State& state, const std::vector<std::string>& sets, Output out) {
   const Scenario sc = scenario(sets);
   const Simulation sim(sc);
   const double t_rhs = rhs_seconds(sim);
-  const auto file = std::filesystem::temp_directory_path() / "hstdyn_bench_timeseries.csv";
+  const auto file = std::filesystem::temp_directory_path() /
+                    (out == Output::npy ? "hstdyn_bench_timeseries.npy" : "hstdyn_bench_timeseries.csv");
   double simulated = 0, wall = 0;
   long rhs = 0, steps = 0;
   for (auto _ : state) {
     RunResult r;
-    if (csv) {
+    if (out == Output::csv) {
       CsvSink sink(file);
+      r = sim.run(sink);
+    } else if (out == Output::npy) {
+      NpySink sink(file);
       r = sim.run(sink);
     } else {
       NullSink sink;
@@ -97,29 +103,33 @@ const std::vector<std::string> kHealthy = {"duration_s=10", "bearing.model=linea
 const std::vector<std::string> kFaulty = {"duration_s=10"};
 std::vector<std::string> with(std::vector<std::string> v, const std::string& s) { v.push_back(s); return v; }
 
-void BM_HealthyRun10s_Csv(benchmark::State& s) { run_case(s, kHealthy, true); }
-void BM_HealthyRun10s_NoOutput(benchmark::State& s) { run_case(s, kHealthy, false); }
+void BM_HealthyRun10s_Csv(benchmark::State& s) { run_case(s, kHealthy, Output::csv); }
+void BM_HealthyRun10s_NoOutput(benchmark::State& s) { run_case(s, kHealthy, Output::none); }
 void BM_HealthyRun10s_OneChannelCsv(benchmark::State& s) {
-  run_case(s, with(kHealthy, "output.channels=[axlebox1_az]"), true);
+  run_case(s, with(kHealthy, "output.channels=[axlebox1_az]"), Output::csv);
 }
-void BM_FaultyRun10s_Csv(benchmark::State& s) { run_case(s, kFaulty, true); }
-void BM_FaultyRun10s_NoOutput(benchmark::State& s) { run_case(s, kFaulty, false); }
+void BM_HealthyRun10s_Npy(benchmark::State& s) { run_case(s, kHealthy, Output::npy); }
+void BM_FaultyRun10s_Csv(benchmark::State& s) { run_case(s, kFaulty, Output::csv); }
+void BM_FaultyRun10s_Npy(benchmark::State& s) { run_case(s, kFaulty, Output::npy); }
+void BM_FaultyRun10s_NoOutput(benchmark::State& s) { run_case(s, kFaulty, Output::none); }
 void BM_FaultyRun10s_OneChannelCsv(benchmark::State& s) {
-  run_case(s, with(kFaulty, "output.channels=[axlebox1_az]"), true);
+  run_case(s, with(kFaulty, "output.channels=[axlebox1_az]"), Output::csv);
 }
 BENCHMARK(BM_HealthyRun10s_Csv)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_HealthyRun10s_Npy)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_HealthyRun10s_NoOutput)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_HealthyRun10s_OneChannelCsv)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FaultyRun10s_Csv)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FaultyRun10s_Npy)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FaultyRun10s_NoOutput)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FaultyRun10s_OneChannelCsv)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The roller-by-roller model: in the faulty bearing only, and in all eight (the default fault).
 void BM_RollerFaultyBearingOnly10s_Csv(benchmark::State& s) {
-  run_case(s, with(with(kFaulty, "bearing.model=linear"), "bearing.per_bearing.1=hertz-roller"), true);
+  run_case(s, with(with(kFaulty, "bearing.model=linear"), "bearing.per_bearing.1=hertz-roller"), Output::csv);
 }
 void BM_RollerAllEight10s_Csv(benchmark::State& s) {
-  run_case(s, with(kFaulty, "bearing.model=hertz-roller"), true);
+  run_case(s, with(kFaulty, "bearing.model=hertz-roller"), Output::csv);
 }
 BENCHMARK(BM_RollerFaultyBearingOnly10s_Csv)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RollerAllEight10s_Csv)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -3,7 +3,7 @@
 
     plot_run.py RUN_DIR [--channel NAME] [--band LO:HI] [--spectrum] --out FIG.png
 
-RUN_DIR is the output directory of `hstdyn run` (timeseries.csv, scenario.yaml, summary.json). The
+RUN_DIR is the output directory of `hstdyn run` (timeseries.csv or .npy, scenario.yaml, summary.json). The
 channel defaults to the vertical acceleration of the faulty axle box (fault.bearing; box 1 when
 healthy). The envelope spectrum comes from `hstdyn spectrum --envelope --band LO:HI`; the bearing's
 characteristic frequencies (docs/bearing-faults.md, kinematics.hpp) are computed here from the
@@ -83,8 +83,19 @@ def markers(freqs, fault_type):
     return out
 
 
+def timeseries_file(run_dir):
+    """The run's time series: timeseries.npy when output.format was npy, else timeseries.csv."""
+    npy = Path(run_dir) / "timeseries.npy"
+    return npy if npy.exists() else Path(run_dir) / "timeseries.csv"
+
+
 def load_channel(run_dir, channel):
-    path = Path(run_dir) / "timeseries.csv"
+    path = timeseries_file(run_dir)
+    if path.suffix == ".npy":
+        table = np.load(path)
+        if channel not in table.dtype.names:
+            raise SystemExit(f"plot_run.py: channel {channel!r} not in {path}")
+        return np.asarray(table["time_s"]), np.asarray(table[channel])
     with open(path) as f:
         header = f.readline().strip().split(",")
     if channel not in header:
@@ -97,7 +108,7 @@ def hstdyn_spectrum(hstdyn, run_dir, channel, band=None):
     """Frequencies and values from `hstdyn spectrum` (envelope when band is given)."""
     with tempfile.TemporaryDirectory(prefix="hstdyn_plot_") as tmp:
         out = Path(tmp) / "spectrum.csv"
-        cmd = [str(hstdyn), "spectrum", str(Path(run_dir) / "timeseries.csv"), "--channel", channel,
+        cmd = [str(hstdyn), "spectrum", str(timeseries_file(run_dir)), "--channel", channel,
                "--out", str(out)]
         if band is not None:
             cmd += ["--envelope", "--band", f"{band[0]:g}:{band[1]:g}"]

@@ -171,6 +171,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.solver.atol_velocity, b.solver.atol_velocity);
   EXPECT_EQ(a.solver.max_step, b.solver.max_step);
   EXPECT_EQ(a.output.sample_rate, b.output.sample_rate);
+  EXPECT_EQ(a.output.format, b.output.format);
   EXPECT_EQ(a.output.channels, b.output.channels);
 }
 
@@ -292,7 +293,7 @@ bearing: {model: )" + last + R"(, per_bearing: {"3": )" + first + R"(, 8: )" + l
 fault: {type: inner, width_mm: 3.3, bearing: 7, position_deg: 12.34, phase_deg: -33.3, depth_mm: 0.07,
         profile: half-sine}
 solver: {method: bdf, rtol: 3.3e-7, atol_position_m: 1.1e-10, atol_velocity_m_s: 2.2e-7, max_step_s: 1e-4}
-output: {sample_rate_hz: 12345.6, channels: [axlebox1_az, "bearing 3 force"]}
+output: {sample_rate_hz: 12345.6, format: npy, channels: [axlebox1_az, "bearing 3 force"]}
 )";
   const Scenario s = load_scenario_from_string(yaml, kPretend);
   EXPECT_EQ(s.track.file, kRoot / "data/scenarios/profile.csv");
@@ -310,6 +311,7 @@ output: {sample_rate_hz: 12345.6, channels: [axlebox1_az, "bearing 3 force"]}
   EXPECT_EQ(s.bearing.slip_seed, 99u);
   EXPECT_EQ(s.vehicle.contact.G, hertz_constant(WheelProfile::conical, 0.46));
   EXPECT_EQ(s.output.channels, (std::vector<std::string>{"axlebox1_az", "bearing 3 force"}));
+  EXPECT_EQ(s.output.format, TimeseriesFormat::npy);
   expect_round_trip(s);
 }
 

@@ -546,7 +546,8 @@ constexpr std::string_view kFaultTypes[] = {"none", "outer", "inner", "roller"};
 constexpr std::string_view kSolverKeys[] = {"method", "rtol", "atol_position_m", "atol_velocity_m_s",
                                             "max_step_s"};
 constexpr std::string_view kMethods[] = {"adams", "bdf"};
-constexpr std::string_view kOutputKeys[] = {"sample_rate_hz", "channels"};
+constexpr std::string_view kOutputKeys[] = {"sample_rate_hz", "format", "channels"};
+constexpr std::string_view kFormats[] = {"csv", "npy"};
 constexpr std::string_view kModels[] = {"vertical2d"};
 
 const YamlNode* section(const YamlNode& root, std::string_view name, Names keys) {
@@ -655,6 +656,8 @@ const YamlNode* read_output(const YamlNode& root, OutputSettings& o) {
   const YamlNode* m = section(root, "output", kOutputKeys);
   if (m == nullptr) return nullptr;
   const YamlNode* rate = read_number(*m, "sample_rate_hz", "output", Range{0, 1e6, true, false}, o.sample_rate);
+  if (const YamlNode* n = m->find("format"))
+    o.format = to_choice(*n, "output.format", kFormats) == "npy" ? TimeseriesFormat::npy : TimeseriesFormat::csv;
   if (const YamlNode* n = m->find("channels")) {
     const std::string key = "output.channels";
     o.channels.clear();
@@ -829,7 +832,8 @@ std::string dump_scenario_yaml(const Scenario& s) {
     << "  atol_position_m: " << fmt_yaml(sv.atol_position) << "\n"
     << "  atol_velocity_m_s: " << fmt_yaml(sv.atol_velocity) << "\n"
     << "  max_step_s: " << fmt_yaml(sv.max_step) << "\n";
-  o << "output:\n  sample_rate_hz: " << fmt_yaml(s.output.sample_rate) << "\n  channels:";
+  o << "output:\n  sample_rate_hz: " << fmt_yaml(s.output.sample_rate) << "\n  format: "
+    << (s.output.format == TimeseriesFormat::npy ? "npy" : "csv") << "\n  channels:";
   const auto& ch = s.output.channels;
   if (ch.size() == 1 && (ch[0] == "default" || ch[0] == "all")) {
     o << " " << ch[0];

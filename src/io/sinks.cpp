@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "hstdyn/io/npy.hpp"
+
 namespace hstdyn {
 
 void append_number(std::string& out, double x) {
@@ -61,6 +63,50 @@ void CsvSink::end() {
     throw std::runtime_error("write failed: " + file_.string());
   }
   f_ = nullptr;
+}
+
+NpySink::NpySink(const std::filesystem::path& file) : file_(file) {
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw std::runtime_error("cannot write " + file.string());
+  buf_.reserve(1 << 17);
+}
+
+NpySink::~NpySink() {
+  if (f_) std::fclose(f_);
+}
+
+void NpySink::flush() {
+  if (!buf_.empty() && std::fwrite(buf_.data(), sizeof(double), buf_.size(), f_) != buf_.size())
+    throw std::runtime_error("write failed: " + file_.string());
+  buf_.clear();
+}
+
+void NpySink::begin(const std::vector<Channel>& channels) {
+  fields_ = {"time_s"};
+  for (const auto& c : channels) fields_.push_back(c.name);
+  // The row count is not known yet: a placeholder preamble of the final length, rewritten at end().
+  const std::string pre = npy_preamble(fields_, 0);
+  preamble_size_ = pre.size();
+  if (std::fwrite(pre.data(), 1, pre.size(), f_) != pre.size())
+    throw std::runtime_error("write failed: " + file_.string());
+  rows_ = 0;
+}
+
+void NpySink::sample(double t, std::span<const double> values) {
+  buf_.push_back(t);
+  buf_.insert(buf_.end(), values.begin(), values.end());
+  ++rows_;
+  if (buf_.size() >= (1u << 17) - 256) flush();
+}
+
+void NpySink::end() {
+  flush();
+  const std::string pre = npy_preamble(fields_, rows_);
+  const bool ok = pre.size() == preamble_size_ && std::fseek(f_, 0, SEEK_SET) == 0 &&
+                  std::fwrite(pre.data(), 1, pre.size(), f_) == pre.size();
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!ok || !closed) throw std::runtime_error("write failed: " + file_.string());
 }
 
 void StatsSink::begin(const std::vector<Channel>& channels) {

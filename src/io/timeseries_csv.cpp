@@ -1,10 +1,12 @@
-#include "hstdyn/io/timeseries_csv.hpp"
+#include "hstdyn/io/timeseries_file.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <fstream>
 
 #include "hstdyn/io/input_error.hpp"
+#include "hstdyn/io/npy.hpp"
+#include "timeseries_uniform.hpp"
 
 namespace hstdyn {
 
@@ -52,12 +54,14 @@ TimeSeries read_timeseries_csv(const std::filesystem::path& file, const std::str
     ts.values.push_back(v);
   }
   if (ts.time.size() < 16) throw InputError(file, lineno, "", "fewer than 16 samples");
-  const double dt = (ts.time.back() - ts.time.front()) / static_cast<double>(ts.time.size() - 1);
-  for (std::size_t i = 1; i < ts.time.size(); ++i)
-    if (std::abs(ts.time[i] - ts.time[i - 1] - dt) > 1e-6 * dt)
-      throw InputError(file, static_cast<int>(i) + 2, "time_s", "the sampling is not uniform");
-  ts.sample_rate = 1.0 / dt;
+  detail::set_uniform_rate(ts, file, [](std::size_t i) {
+    return std::pair<int, std::string>(static_cast<int>(i) + 2, "");
+  });
   return ts;
+}
+
+TimeSeries read_timeseries(const std::filesystem::path& file, const std::string& channel) {
+  return is_npy_file(file) ? read_timeseries_npy(file, channel) : read_timeseries_csv(file, channel);
 }
 
 }  // namespace hstdyn

@@ -212,6 +212,23 @@ def case_run_outputs(tmp):
         check(set(default_channel_names()) <= set(header[1:]) and len(header) > 58,
               "channels=all: header lacks default channels or has no more (%d columns)" % len(header))
 
+    # The binary file, read by NumPy's own loader, holds the CSV's numbers bit for bit.
+    out4 = os.path.join(tmp, "out4")
+    args = ["run", DEFAULT] + SHORT + ["--set", "output.format=npy", "--out", out4]
+    if run_ok(args, tmp, "run with output.format=npy").returncode == 0:
+        check(listing(out4) == ["scenario.yaml", "summary.json", "timeseries.npy"],
+              "output.format=npy: %s holds %s" % (out4, listing(out4)))
+        a = np.load(os.path.join(out4, "timeseries.npy"))
+        header, cols = read_csv(os.path.join(out, "timeseries.csv"))
+        check(list(a.dtype.names) == header, "timeseries.npy: fields %s, expected the CSV's header"
+              % list(a.dtype.names)[:4])
+        same = a.shape == (len(cols[0]),) and all(
+            np.array_equal(np.ascontiguousarray(a[name]).view(np.uint64), np.array(col).view(np.uint64))
+            for name, col in zip(header, cols))
+        check(same, "timeseries.npy differs from timeseries.csv of the same run")
+        with open(os.path.join(out4, "scenario.yaml")) as f:
+            check(yaml.safe_load(f)["output"]["format"] == "npy", "scenario.yaml: output.format is not npy")
+
 
 # ------------------------------------------------------------------------------------------------
 # 2. determinism
@@ -467,6 +484,7 @@ def case_bad_set(tmp):
         ("rtol out of range", "solver.rtol=1", "solver.rtol", [r"\[1e-12, 0\.01\]"]),
         ("unknown spectrum", "track.spectrum=nope", "track.spectrum", [r"'nope'", r"paper"]),
         ("unknown channel", "output.channels=[nope]", "output.channels", [r"'nope'"]),
+        ("unknown output format", "output.format=hdf5", "output.format", [r"'hdf5'", r"csv, npy"]),
         ("sample rate too low", "output.sample_rate_hz=900", "output.sample_rate_hz",
          [r"at least .*995\.5 Hz"]),
         ("duplicate key", "track={seed: 1, seed: 2}", "track.seed", [r"duplicate key"]),
@@ -764,6 +782,19 @@ def case_spectrum(tmp):
         ref = np.mean(parts, axis=0)
         check(len(e) == len(ref) and np.max(np.abs(e - ref)) <= 1e-9 * ref.max(),
               "averaged envelope spectrum differs from the mean of the segments' spectra")
+
+    # The same spectrum from the binary file of the same run, byte for byte.
+    npy_dir = os.path.join(tmp, "run_npy")
+    if run_ok(["run", DEFAULT] + SHORT + ["--set", "output.format=npy", "--out", npy_dir], tmp,
+              "run, npy").returncode == 0:
+        outs = []
+        for src, name in ((ts, "env_csv.csv"), (os.path.join(npy_dir, "timeseries.npy"), "env_npy.csv")):
+            o = os.path.join(tmp, name)
+            if run_ok(["spectrum", src, "--channel", "axlebox1_az", "--envelope", "--band", "1000:4000",
+                       "--out", o], tmp, "spectrum of " + name).returncode == 0:
+                outs.append(read_bytes(o))
+        check(len(outs) == 2 and outs[0] == outs[1],
+              "envelope spectrum of timeseries.npy differs from that of timeseries.csv")
 
     def refused(extra, name, expect):
         out = os.path.join(tmp, name)

@@ -58,8 +58,12 @@ struct SolverSettings {
   double max_step = 0;           ///< largest step, s; 0 = no limit
 };
 
+/// How `hstdyn run` writes the time series: `timeseries.csv` or `timeseries.npy` (io/sinks.hpp).
+enum class TimeseriesFormat { csv, npy };
+
 struct OutputSettings {
   double sample_rate = 10000.0;        ///< Hz
+  TimeseriesFormat format = TimeseriesFormat::csv;
   std::vector<std::string> channels = {"default"};  ///< names, "default" or "all"
 };
 

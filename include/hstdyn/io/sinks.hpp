@@ -1,9 +1,11 @@
 #pragma once
 /// @file
-/// Sample sinks: a CSV writer (header `time_s,<channel>...`, numbers in their shortest exact form),
-/// per-channel statistics, and a tee. The CSV goes to the path given; callers write to a temporary
-/// name and rename (io/output_dir.hpp).
+/// Sample sinks: a CSV writer (header `time_s,<channel>...`, numbers in their shortest exact form), a
+/// `.npy` writer (the same columns as float64 fields of a structured array, io/npy.hpp), per-channel
+/// statistics, and a tee. The files go to the path given; callers write to a temporary name and
+/// rename (apps/output_dir.hpp).
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -31,6 +33,27 @@ class CsvSink final : public SampleSink {
   std::filesystem::path file_;
   std::FILE* f_ = nullptr;
   std::string buf_;
+};
+
+/// The same table as CsvSink in binary: exact by construction and about ten times cheaper to write.
+class NpySink final : public SampleSink {
+ public:
+  explicit NpySink(const std::filesystem::path& file);
+  ~NpySink() override;
+  NpySink(const NpySink&) = delete;
+  NpySink& operator=(const NpySink&) = delete;
+  void begin(const std::vector<Channel>& channels) override;
+  void sample(double t, std::span<const double> values) override;
+  void end() override;
+
+ private:
+  void flush();
+  std::filesystem::path file_;
+  std::FILE* f_ = nullptr;
+  std::vector<std::string> fields_;
+  std::vector<double> buf_;
+  std::uint64_t rows_ = 0;
+  std::size_t preamble_size_ = 0;
 };
 
 struct ChannelStats {

@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// Reads one channel of a time series written by `hstdyn run`: `timeseries.csv` (header `time_s,...`)
+/// or `timeseries.npy` (a structured array with a `time_s` field, io/npy.hpp); uniform sampling.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hstdyn {
+
+struct TimeSeries {
+  std::vector<double> time;    ///< s
+  std::vector<double> values;  ///< unit of the channel
+  double sample_rate = 0;      ///< Hz, from the time column
+};
+
+/// Throws InputError (file, line, channel) for a missing file or channel, a malformed line or a
+/// non-uniform time column.
+TimeSeries read_timeseries_csv(const std::filesystem::path& file, const std::string& channel);
+
+/// The same from a `.npy` file; errors name the row instead of the line.
+TimeSeries read_timeseries_npy(const std::filesystem::path& file, const std::string& channel);
+
+/// Either, by the file's content (the `.npy` magic), not its name.
+TimeSeries read_timeseries(const std::filesystem::path& file, const std::string& channel);
+
+}  // namespace hstdyn

@@ -1,0 +1,203 @@
+#include "hstdyn/io/npy.hpp"
+
+#include <bit>
+#include <cctype>
+#include <fstream>
+#include <stdexcept>
+
+#include "hstdyn/io/input_error.hpp"
+
+namespace hstdyn {
+
+static_assert(std::endian::native == std::endian::little,
+              "the .npy writer and reader copy float64 values as they are: a little-endian host");
+
+namespace {
+
+constexpr char kMagic[] = "\x93NUMPY";
+constexpr std::size_t kMagicLen = 6;
+constexpr std::uint64_t kMaxRowsDigits = 20;  // digits of the largest uint64
+
+std::string header_dict(const std::vector<std::string>& fields, const std::string& rows) {
+  std::string h = "{'descr': [";
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string& f = fields[i];
+    if (f.empty() || f.find_first_of("'\"\\\n") != std::string::npos)
+      throw std::invalid_argument("npy field name '" + f + "' is empty or has a quote, backslash or newline");
+    h.append(i ? ", " : "").append("('").append(f).append("', '<f8')");
+  }
+  h.append("], 'fortran_order': False, 'shape': (").append(rows).append(",), }");
+  return h;
+}
+
+void put_le(std::string& out, std::uint64_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);
+}
+
+// A reader of the header's Python literal: dicts, lists, tuples, strings, integers, True/False.
+class Literal {
+ public:
+  Literal(const std::string& text, const std::filesystem::path& file) : s_(text), file_(file) {}
+
+  void expect(char c) {
+    skip();
+    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
+    ++i_;
+  }
+  bool accept(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) return ++i_, true;
+    return false;
+  }
+  bool peek(char c) {
+    skip();
+    return i_ < s_.size() && s_[i_] == c;
+  }
+  std::string string() {
+    skip();
+    if (i_ >= s_.size() || (s_[i_] != '\'' && s_[i_] != '"')) fail("expected a quoted string");
+    const char q = s_[i_++];
+    std::string out;
+    while (i_ < s_.size() && s_[i_] != q) {
+      if (s_[i_] == '\\') fail("escapes in strings are not supported");
+      out += s_[i_++];
+    }
+    if (i_ >= s_.size()) fail("unterminated string");
+    ++i_;
+    return out;
+  }
+  std::string word() {
+    skip();
+    std::string out;
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+      out += s_[i_++];
+    if (out.empty()) fail("expected a value");
+    return out;
+  }
+  void end() {
+    skip();
+    if (i_ != s_.size()) fail("unexpected text after the header's dict");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(file_, 0, "", ".npy header, at character " + std::to_string(i_ + 1) + ": " + what);
+  }
+
+ private:
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  const std::string& s_;
+  const std::filesystem::path& file_;
+  std::size_t i_ = 0;
+};
+
+}  // namespace
+
+std::string npy_preamble(const std::vector<std::string>& fields, std::uint64_t rows) {
+  const std::size_t widest = header_dict(fields, std::string(kMaxRowsDigits, '0')).size();
+  // Version 1.0 holds a header up to 65535 bytes; 2.0 beyond (a 4-byte length).
+  const bool v2 = kMagicLen + 4 + widest + 1 > 65535;
+  const std::size_t prefix = kMagicLen + 2 + (v2 ? 4 : 2);
+  const std::size_t total = (prefix + widest + 1 + 63) / 64 * 64;
+  std::string dict = header_dict(fields, std::to_string(rows));
+  dict.resize(total - prefix - 1, ' ');
+  dict += '\n';
+  std::string out(kMagic, kMagicLen);
+  out += static_cast<char>(v2 ? 2 : 1);
+  out += '\0';
+  put_le(out, dict.size(), v2 ? 4 : 2);
+  return out + dict;
+}
+
+bool is_npy_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char m[kMagicLen] = {};
+  return in.read(m, kMagicLen) && std::string(m, kMagicLen) == std::string(kMagic, kMagicLen);
+}
+
+NpyTable read_npy_preamble(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "", "cannot open the file");
+  unsigned char pre[8] = {};
+  if (!in.read(reinterpret_cast<char*>(pre), 8) ||
+      std::string(reinterpret_cast<char*>(pre), kMagicLen) != std::string(kMagic, kMagicLen))
+    throw InputError(file, 0, "", "not a .npy file: it does not start with \\x93NUMPY");
+  const int major = pre[6];
+  if (major != 1 && major != 2)
+    throw InputError(file, 0, "", ".npy format version " + std::to_string(major) + "." +
+                     std::to_string(pre[7]) + " is not supported (expected 1.0 or 2.0)");
+  std::uint64_t len = 0;
+  unsigned char lb[4] = {};
+  const int nlen = major == 1 ? 2 : 4;
+  if (!in.read(reinterpret_cast<char*>(lb), nlen)) throw InputError(file, 0, "", ".npy file truncated in its preamble");
+  for (int i = 0; i < nlen; ++i) len |= static_cast<std::uint64_t>(lb[i]) << (8 * i);
+  if (len > (1u << 20)) throw InputError(file, 0, "", ".npy header longer than 1 MiB");
+  std::string text(len, '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(len)))
+    throw InputError(file, 0, "", ".npy file truncated in its header");
+
+  NpyTable t;
+  t.data_offset = 8 + static_cast<std::uint64_t>(nlen) + len;
+  bool have_descr = false, have_order = false, have_shape = false;
+  Literal p(text, file);
+  p.expect('{');
+  while (!p.accept('}')) {
+    const std::string key = p.string();
+    p.expect(':');
+    if (key == "descr") {
+      if (!p.accept('['))
+        p.fail("'descr' is not a list of fields: expected a structured array of '<f8' fields, one "
+               "per column, as hstdyn run writes");
+      while (!p.accept(']')) {
+        p.expect('(');
+        if (p.peek('(')) p.fail("field titles are not supported");
+        const std::string name = p.string();
+        p.expect(',');
+        const std::string type = p.string();
+        if (type != "<f8")
+          p.fail("field '" + name + "' has type '" + type + "', expected '<f8' (little-endian float64)");
+        if (!p.accept(')')) p.fail("field '" + name + "' has a sub-array shape: expected a scalar field");
+        t.fields.push_back(name);
+        if (!p.accept(',')) {
+          p.expect(']');
+          break;
+        }
+      }
+      have_descr = true;
+    } else if (key == "fortran_order") {
+      const std::string w = p.word();
+      if (w != "False" && w != "True") p.fail("'fortran_order' must be True or False");
+      have_order = true;  // one dimension: either order is the same layout
+    } else if (key == "shape") {
+      p.expect('(');
+      const std::string w = p.word();
+      if (w.find_first_not_of("0123456789") != std::string::npos || w.size() > 19)
+        p.fail("expected a row count in 'shape'");
+      t.rows = std::stoull(w);
+      p.accept(',');
+      if (!p.accept(')')) p.fail("'shape' has more than one dimension: expected (rows,)");
+      have_shape = true;
+    } else {
+      p.fail("unexpected key '" + key + "'");
+    }
+    if (!p.accept(',')) {
+      p.expect('}');
+      break;
+    }
+  }
+  p.end();
+  if (!have_descr || !have_order || !have_shape)
+    throw InputError(file, 0, "", ".npy header lacks one of 'descr', 'fortran_order', 'shape'");
+  if (t.fields.empty()) throw InputError(file, 0, "", ".npy array has no fields");
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(file, ec);
+  const std::uint64_t per_row = t.fields.size() * 8;
+  const std::uint64_t data = ec || size < t.data_offset ? 0 : size - t.data_offset;
+  if (ec || data % per_row != 0 || data / per_row != t.rows)
+    throw InputError(file, 0, "", ".npy data is " + std::to_string(data) + " bytes, expected " +
+                     std::to_string(t.rows) + " rows of " + std::to_string(t.fields.size()) +
+                     " float64 values");
+  return t;
+}
+
+}  // namespace hstdyn

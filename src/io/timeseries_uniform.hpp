@@ -1,0 +1,26 @@
+#pragma once
+// Shared by the time-series readers: the sample rate from a uniform time column.
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "hstdyn/io/input_error.hpp"
+#include "hstdyn/io/timeseries_file.hpp"
+
+namespace hstdyn::detail {
+
+/// Sets ts.sample_rate; `where(i)` names sample i for an error (a line, or a row).
+template <class Where>
+void set_uniform_rate(TimeSeries& ts, const std::filesystem::path& file, Where where) {
+  if (ts.time.size() < 16) throw InputError(file, 0, "", "fewer than 16 samples");
+  const double dt = (ts.time.back() - ts.time.front()) / static_cast<double>(ts.time.size() - 1);
+  for (std::size_t i = 1; i < ts.time.size(); ++i)
+    if (!(std::abs(ts.time[i] - ts.time[i - 1] - dt) <= 1e-6 * dt)) {
+      const auto [line, what] = where(i);
+      throw InputError(file, line, "time_s", what + "the sampling is not uniform");
+    }
+  ts.sample_rate = 1.0 / dt;
+}
+
+}  // namespace hstdyn::detail

@@ -1,0 +1,218 @@
+// The two time-series files `hstdyn run` writes: the .npy preamble against NumPy's format
+// specification, exact round trips, and the binary file against the CSV of the same run read by the
+// text reader (two writers and two readers that share no code).
+
+#include <bit>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "hstdyn/io/input_error.hpp"
+#include "hstdyn/io/npy.hpp"
+#include "hstdyn/io/sinks.hpp"
+#include "hstdyn/io/timeseries_file.hpp"
+#include "hstdyn/sim/simulation.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace hstdyn;
+
+namespace {
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("hstdyn_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_all(const fs::path& p, const std::string& s) {
+  std::ofstream(p, std::ios::binary) << s;
+}
+
+Channel channel(const std::string& name) { return Channel{name, "m", Channel::Kind::displacement, 0}; }
+
+// Values a text format gets wrong unless it is exact: a negative zero, the smallest subnormal, a
+// repeating fraction, the largest finite double.
+const std::vector<double> kAwkward = {-0.0, 5e-324, 1.0 / 3.0, std::numeric_limits<double>::max(),
+                                      -std::numbers::pi};
+
+// 32 rows at 1 kHz: time, then the awkward values scaled by the row.
+void write_table(SampleSink& sink) {
+  sink.begin({channel("a"), channel("b")});
+  for (int k = 0; k < 32; ++k) {
+    const double t = k / 1000.0;
+    const double v[2] = {kAwkward[k % kAwkward.size()], -kAwkward[(k + 2) % kAwkward.size()] / (k + 1)};
+    sink.sample(t, v);
+  }
+  sink.end();
+}
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+}  // namespace
+
+TEST(NpyFormat, PreambleFollowsTheSpecification) {
+  const std::vector<std::string> fields = {"time_s", "axlebox1_az", "bearing1_fz"};
+  const std::string p = npy_preamble(fields, 123456);
+  ASSERT_GE(p.size(), 10u);
+  EXPECT_EQ(p.substr(0, 6), "\x93NUMPY");
+  EXPECT_EQ(p[6], '\x01');  // version 1.0
+  EXPECT_EQ(p[7], '\x00');
+  const std::size_t len = static_cast<unsigned char>(p[8]) | static_cast<unsigned char>(p[9]) << 8;
+  EXPECT_EQ(len + 10, p.size());
+  EXPECT_EQ(p.size() % 64, 0u) << "the data must start at a multiple of 64 bytes";
+  EXPECT_EQ(p.back(), '\n');
+  const std::string dict = p.substr(10);
+  EXPECT_NE(dict.find("'descr': [('time_s', '<f8'), ('axlebox1_az', '<f8'), ('bearing1_fz', '<f8')]"),
+            std::string::npos) << dict;
+  EXPECT_NE(dict.find("'fortran_order': False"), std::string::npos);
+  EXPECT_NE(dict.find("'shape': (123456,)"), std::string::npos);
+  // The padding is spaces only, between the dict and the newline.
+  const std::size_t close = dict.rfind('}');
+  EXPECT_EQ(dict.find_first_not_of(' ', close + 1), dict.size() - 1);
+}
+
+TEST(NpyFormat, PlaceholderHasTheFinalLength) {
+  const std::vector<std::string> fields = {"time_s", "x"};
+  EXPECT_EQ(npy_preamble(fields, 0).size(), npy_preamble(fields, std::numeric_limits<std::uint64_t>::max()).size());
+}
+
+TEST(NpyFormat, LongHeaderUsesVersionTwo) {
+  std::vector<std::string> fields;
+  for (int i = 0; i < 3000; ++i) fields.push_back("a_rather_long_channel_name_" + std::to_string(i));
+  const std::string p = npy_preamble(fields, 7);
+  EXPECT_EQ(p[6], '\x02');
+  std::uint32_t len = 0;
+  for (int i = 0; i < 4; ++i) len |= static_cast<std::uint32_t>(static_cast<unsigned char>(p[8 + i])) << (8 * i);
+  EXPECT_GT(len, 65535u);
+  EXPECT_EQ(len + 12, p.size());
+  EXPECT_EQ(p.size() % 64, 0u);
+
+  const fs::path f = temp("v2.npy");
+  write_all(f, p + std::string(7 * fields.size() * 8, '\0'));
+  const NpyTable t = read_npy_preamble(f);
+  EXPECT_EQ(t.fields, fields);
+  EXPECT_EQ(t.rows, 7u);
+  EXPECT_EQ(t.data_offset, p.size());
+  fs::remove(f);
+}
+
+TEST(NpyFormat, SinkRoundTripIsBitExact) {
+  const fs::path f = temp("round.npy");
+  {
+    NpySink sink(f);
+    write_table(sink);
+  }
+  ASSERT_TRUE(is_npy_file(f));
+  const NpyTable t = read_npy_preamble(f);
+  EXPECT_EQ(t.fields, (std::vector<std::string>{"time_s", "a", "b"}));
+  EXPECT_EQ(t.rows, 32u);
+  const TimeSeries a = read_timeseries(f, "a"), b = read_timeseries(f, "b");
+  ASSERT_EQ(a.values.size(), 32u);
+  EXPECT_NEAR(a.sample_rate, 1000.0, 1e-9);
+  for (int k = 0; k < 32; ++k) {
+    EXPECT_EQ(bits(a.time[k]), bits(k / 1000.0));
+    EXPECT_EQ(bits(a.values[k]), bits(kAwkward[k % kAwkward.size()])) << k;
+    EXPECT_EQ(bits(b.values[k]), bits(-kAwkward[(k + 2) % kAwkward.size()] / (k + 1))) << k;
+  }
+  fs::remove(f);
+}
+
+TEST(NpyFormat, CsvAndNpyOfTheSameTableAgreeExactly) {
+  const fs::path fc = temp("table.csv"), fn = temp("table.npy");
+  {
+    CsvSink c(fc);
+    write_table(c);
+    NpySink n(fn);
+    write_table(n);
+  }
+  EXPECT_FALSE(is_npy_file(fc));
+  for (const char* ch : {"a", "b"}) {
+    const TimeSeries c = read_timeseries(fc, ch), n = read_timeseries(fn, ch);
+    ASSERT_EQ(c.values.size(), n.values.size());
+    for (std::size_t i = 0; i < c.values.size(); ++i) EXPECT_EQ(bits(c.values[i]), bits(n.values[i]));
+  }
+  fs::remove(fc);
+  fs::remove(fn);
+}
+
+// A short simulated run written both ways: every channel equal, bit for bit.
+TEST(NpyFormat, SimulatedRunAgreesWithItsCsv) {
+  const Simulation sim(test::default_scenario({"duration_s=0.01", "track.runin_m=10"}));
+  const fs::path fc = temp("run.csv"), fn = temp("run.npy");
+  {
+    CsvSink c(fc);
+    NpySink n(fn);
+    TeeSink both(c, n);
+    sim.run(both);
+  }
+  for (const char* ch : {"axlebox1_az", "bearing1_fz", "wheel8_fn", "carbody_az"}) {
+    const TimeSeries c = read_timeseries_csv(fc, ch), n = read_timeseries_npy(fn, ch);
+    ASSERT_EQ(c.values.size(), 100u) << ch;
+    ASSERT_EQ(n.values.size(), 100u) << ch;
+    for (std::size_t i = 0; i < c.values.size(); ++i) {
+      EXPECT_EQ(bits(c.time[i]), bits(n.time[i]));
+      EXPECT_EQ(bits(c.values[i]), bits(n.values[i])) << ch << " sample " << i;
+    }
+  }
+  fs::remove(fc);
+  fs::remove(fn);
+}
+
+TEST(NpyFormatBadInput, DamagedFilesAreRefusedWithTheReason) {
+  const fs::path good = temp("good.npy");
+  {
+    NpySink sink(good);
+    write_table(sink);
+  }
+  const std::string bytes = read_all(good);
+  const std::size_t data = npy_preamble({"time_s", "a", "b"}, 32).size();
+  auto expect_refused = [&](const std::string& name, const std::string& content, const std::string& what,
+                            const std::string& channel = "a") {
+    const fs::path f = temp(name);
+    write_all(f, content);
+    try {
+      read_timeseries_npy(f, channel);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), f) << name;
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << name << ": " << e.what();
+    }
+    fs::remove(f);
+  };
+  expect_refused("truncated.npy", bytes.substr(0, bytes.size() - 8), "expected 32 rows of 3 float64");
+  expect_refused("short_header.npy", bytes.substr(0, 40), "truncated in its header");
+  expect_refused("magic.npy", "NUMPY" + bytes, "does not start with");
+  std::string f4 = bytes;
+  f4.replace(f4.find("'<f8'"), 5, "'<f4'");
+  expect_refused("f4.npy", f4, "expected '<f8'");
+  std::string big = bytes;
+  big.replace(big.find("'<f8'"), 5, "'>f8'");
+  expect_refused("big_endian.npy", big, "little-endian");
+  std::string v3 = bytes;
+  v3[6] = '\x03';
+  expect_refused("v3.npy", v3, "version 3.0");
+  std::string plain = npy_preamble({"time_s"}, 32);
+  plain.replace(plain.find("[('time_s', '<f8')]"), 19, "'<f8'              ");
+  expect_refused("plain.npy", plain + std::string(32 * 8, '\0'), "structured array");
+  std::string two_d = bytes;
+  two_d.replace(two_d.find("(32,)"), 5, "(8,4)");
+  expect_refused("two_d.npy", two_d, "more than one dimension");
+  expect_refused("channel.npy", bytes, "no such channel", "nope");
+  // A non-uniform time column names its row.
+  std::string jump = bytes;
+  const double late = 0.0205;
+  std::memcpy(jump.data() + data + 20 * 3 * 8, &late, 8);
+  expect_refused("jump.npy", jump, "row 20");
+  fs::remove(good);
+}
