@@ -93,7 +93,7 @@ def load_channel(run_dir, channel):
     path = timeseries_file(run_dir)
     if path.suffix == ".npy":
         table = np.load(path)
-        if channel not in table.dtype.names:
+        if table.dtype.names is None or channel not in table.dtype.names:
             raise SystemExit(f"plot_run.py: channel {channel!r} not in {path}")
         return np.asarray(table["time_s"]), np.asarray(table[channel])
     with open(path) as f:

@@ -198,10 +198,20 @@ TEST(NpyFormatBadInput, DamagedFilesAreRefusedWithTheReason) {
   expect_refused("f4.npy", f4, "expected '<f8'");
   std::string big = bytes;
   big.replace(big.find("'<f8'"), 5, "'>f8'");
-  expect_refused("big_endian.npy", big, "little-endian");
+  expect_refused("big_endian.npy", big, "type '>f8'");
   std::string v3 = bytes;
   v3[6] = '\x03';
   expect_refused("v3.npy", v3, "version 3.0");
+  std::string v15 = bytes;
+  v15[7] = '\x05';
+  expect_refused("v15.npy", v15, "version 1.5");
+  expect_refused("seven_bytes.npy", bytes.substr(0, 7), "truncated in its preamble");
+  std::string twice = bytes;
+  twice.replace(twice.find("('b', '<f8')"), 12, "('a', '<f8')");
+  expect_refused("twice.npy", twice, "field 'a' is given twice");
+  std::string not_tuple = bytes;
+  not_tuple.replace(not_tuple.find("(32,)"), 5, "(32) ");
+  expect_refused("not_tuple.npy", not_tuple, "not a tuple");
   std::string plain = npy_preamble({"time_s"}, 32);
   plain.replace(plain.find("[('time_s', '<f8')]"), 19, "'<f8'              ");
   expect_refused("plain.npy", plain + std::string(32 * 8, '\0'), "structured array");
@@ -214,5 +224,8 @@ TEST(NpyFormatBadInput, DamagedFilesAreRefusedWithTheReason) {
   const double late = 0.0205;
   std::memcpy(jump.data() + data + 20 * 3 * 8, &late, 8);
   expect_refused("jump.npy", jump, "row 20");
+  std::string stuck = bytes;
+  for (int r = 0; r < 32; ++r) std::memset(stuck.data() + data + r * 3 * 8, 0, 8);
+  expect_refused("stuck.npy", stuck, "does not increase");
   fs::remove(good);
 }

@@ -1,5 +1,6 @@
 #include "hstdyn/io/npy.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <fstream>
@@ -78,8 +79,10 @@ class Literal {
     skip();
     if (i_ != s_.size()) fail("unexpected text after the header's dict");
   }
+  /// The header key being read, for errors.
+  void set_key(std::string key) { key_ = std::move(key); }
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(file_, 0, "", ".npy header, at character " + std::to_string(i_ + 1) + ": " + what);
+    throw InputError(file_, 0, key_, ".npy header, at character " + std::to_string(i_ + 1) + ": " + what);
   }
 
  private:
@@ -88,6 +91,7 @@ class Literal {
   }
   const std::string& s_;
   const std::filesystem::path& file_;
+  std::string key_;
   std::size_t i_ = 0;
 };
 
@@ -119,11 +123,13 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "", "cannot open the file");
   unsigned char pre[8] = {};
-  if (!in.read(reinterpret_cast<char*>(pre), 8) ||
-      std::string(reinterpret_cast<char*>(pre), kMagicLen) != std::string(kMagic, kMagicLen))
+  in.read(reinterpret_cast<char*>(pre), 8);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (std::string(reinterpret_cast<char*>(pre), std::min(got, kMagicLen)) != std::string(kMagic, kMagicLen))
     throw InputError(file, 0, "", "not a .npy file: it does not start with \\x93NUMPY");
+  if (got < 8) throw InputError(file, 0, "", ".npy file truncated in its preamble");
   const int major = pre[6];
-  if (major != 1 && major != 2)
+  if ((major != 1 && major != 2) || pre[7] != 0)
     throw InputError(file, 0, "", ".npy format version " + std::to_string(major) + "." +
                      std::to_string(pre[7]) + " is not supported (expected 1.0 or 2.0)");
   std::uint64_t len = 0;
@@ -143,7 +149,11 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
   p.expect('{');
   while (!p.accept('}')) {
     const std::string key = p.string();
+    p.set_key(key);
     p.expect(':');
+    bool& seen = key == "descr" ? have_descr : key == "fortran_order" ? have_order : have_shape;
+    if ((key == "descr" || key == "fortran_order" || key == "shape") && seen)
+      p.fail("'" + key + "' is given twice");
     if (key == "descr") {
       if (!p.accept('['))
         p.fail("'descr' is not a list of fields: expected a structured array of '<f8' fields, one "
@@ -157,6 +167,8 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
         if (type != "<f8")
           p.fail("field '" + name + "' has type '" + type + "', expected '<f8' (little-endian float64)");
         if (!p.accept(')')) p.fail("field '" + name + "' has a sub-array shape: expected a scalar field");
+        if (std::find(t.fields.begin(), t.fields.end(), name) != t.fields.end())
+          p.fail("field '" + name + "' is given twice");
         t.fields.push_back(name);
         if (!p.accept(',')) {
           p.expect(']');
@@ -174,7 +186,7 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
       if (w.find_first_not_of("0123456789") != std::string::npos || w.size() > 19)
         p.fail("expected a row count in 'shape'");
       t.rows = std::stoull(w);
-      p.accept(',');
+      if (!p.accept(',')) p.fail("'shape' is not a tuple: expected (rows,)");
       if (!p.accept(')')) p.fail("'shape' has more than one dimension: expected (rows,)");
       have_shape = true;
     } else {
@@ -185,6 +197,7 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
       break;
     }
   }
+  p.set_key("");
   p.end();
   if (!have_descr || !have_order || !have_shape)
     throw InputError(file, 0, "", ".npy header lacks one of 'descr', 'fortran_order', 'shape'");

@@ -15,6 +15,7 @@ template <class Where>
 void set_uniform_rate(TimeSeries& ts, const std::filesystem::path& file, Where where) {
   if (ts.time.size() < 16) throw InputError(file, 0, "", "fewer than 16 samples");
   const double dt = (ts.time.back() - ts.time.front()) / static_cast<double>(ts.time.size() - 1);
+  if (!(dt > 0)) throw InputError(file, 0, "time_s", "the time column does not increase");
   for (std::size_t i = 1; i < ts.time.size(); ++i)
     if (!(std::abs(ts.time[i] - ts.time[i - 1] - dt) <= 1e-6 * dt)) {
       const auto [line, what] = where(i);

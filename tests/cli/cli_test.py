@@ -252,6 +252,14 @@ def case_determinism(tmp):
         check(False, "determinism: outputs missing: %s" % e)
         return
     check(ts["a"] == ts["b"], "same scenario and seed: timeseries.csv differs between two runs")
+    npys = []
+    for name in ("npy_a", "npy_b"):
+        out = os.path.join(tmp, name)
+        if run_ok(["run", DEFAULT] + SHORT + ["--set", "output.format=npy", "--out", out], tmp,
+                  "run " + name).returncode == 0:
+            npys.append(read_bytes(os.path.join(out, "timeseries.npy")))
+    check(len(npys) == 2 and npys[0] == npys[1],
+          "same scenario and seed: timeseries.npy differs between two runs")
     check(sc["a"] == sc["b"], "same scenario and seed: scenario.yaml differs between two runs")
     check(ts["a"] != ts["seed2"], "track.seed=2 gives the same timeseries.csv as seed 1")
     diff = [(x, y) for x, y in zip(sc["a"].decode().splitlines(), sc["seed2"].decode().splitlines())
@@ -795,6 +803,34 @@ def case_spectrum(tmp):
                 outs.append(read_bytes(o))
         check(len(outs) == 2 and outs[0] == outs[1],
               "envelope spectrum of timeseries.npy differs from that of timeseries.csv")
+
+    # Files written by NumPy itself: the CSV's table saved with np.save reads the same; tables of
+    # another layout are refused as bad input, naming the file.
+    table = np.zeros(n, dtype=[(h, "<f8") for h in header])
+    for h, col in zip(header, cols):
+        table[h] = col
+    mine = os.path.join(tmp, "numpy_saved.npy")
+    np.save(mine, table)
+    o = os.path.join(tmp, "amp_numpy.csv")
+    ref = os.path.join(tmp, "amp_csv.csv")
+    if (run_ok(["spectrum", mine, "--channel", "axlebox1_az", "--out", o], tmp,
+               "spectrum of an np.save file").returncode == 0 and
+            run_ok(["spectrum", ts, "--channel", "axlebox1_az", "--out", ref], tmp,
+                   "spectrum of the CSV").returncode == 0):
+        check(read_bytes(o) == read_bytes(ref), "spectrum of the np.save table differs from the CSV's")
+    others = {
+        "float32.npy": table.astype([(h, "<f4") for h in header]),
+        "big_endian.npy": table.astype([(h, ">f8") for h in header]),
+        "plain_2d.npy": np.array(cols).T.copy(),
+        "fortran_2d.npy": np.asfortranarray(np.array(cols).T),
+        "scalar.npy": np.float64(1.0),
+    }
+    for name, arr in others.items():
+        path = os.path.join(tmp, name)
+        np.save(path, arr)
+        r = hstdyn(["spectrum", path, "--channel", "axlebox1_az", "--out", os.path.join(tmp, "x.csv")], tmp)
+        check(r.returncode == 2 and path in r.stderr,
+              "spectrum of %s: exit %d, stderr %r (expected 2, naming the file)" % (name, r.returncode, r.stderr))
 
     def refused(extra, name, expect):
         out = os.path.join(tmp, name)

@@ -6,7 +6,8 @@
 /// fields are named as the columns. Layout: the magic `\x93NUMPY`, the version (two bytes), the
 /// header length (uint16 for 1.0, uint32 for 2.0, little-endian), then the header, a Python dict
 /// literal padded with spaces and ended by `\n` so that the data starts at a multiple of 64 bytes,
-/// then the rows, each the fields' values in order.
+/// then the rows, each the fields' values in order. NumPy's own loader refuses headers over 10 000
+/// bytes unless given `max_header_size`: hstdyn's widest table (every channel) needs about 3 200.
 
 #include <cstdint>
 #include <filesystem>
