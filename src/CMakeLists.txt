@@ -13,6 +13,7 @@ target_link_libraries(hstdyn
           yaml-cpp nlohmann_json::nlohmann_json)
 set_target_properties(hstdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The vector kernels run once per step for each of CVODE's vector operations: let the compiler
-# vectorise them (their loops are element-wise, so exact aliasing of input and output is safe).
+# vectorise them (their loops are element-wise, so exact aliasing of input and output is safe), and
+# keep a*x + b*y unfused so that every clone of a kernel gives the same bits.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solver/serial_vector_ops.cpp
-                            PROPERTIES COMPILE_OPTIONS "-O3")
+                            PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")

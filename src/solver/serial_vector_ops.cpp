@@ -2,6 +2,16 @@
 
 #include <cmath>
 
+// CVODE calls these kernels tens of times per step on short vectors (66 numbers): an AVX2 clone,
+// chosen at load time where the processor has it, takes about two thirds of the baseline's time
+// (20 against 13 ns for a linear sum, measured). Contraction into FMA is off for this file
+// (src/CMakeLists.txt), so both clones give the same bits and results do not depend on the machine.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define HSTDYN_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define HSTDYN_KERNEL
+#endif
+
 namespace hstdyn::detail {
 
 namespace {
@@ -11,68 +21,68 @@ inline sunrealtype* data(N_Vector v) { return NV_DATA_S(v); }
 
 extern "C" {
 
-void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+HSTDYN_KERNEL void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const sunrealtype *xd = data(x), *yd = data(y);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
-void set_const(sunrealtype c, N_Vector z) {
+HSTDYN_KERNEL void set_const(sunrealtype c, N_Vector z) {
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
 }
 
-void prod(N_Vector x, N_Vector y, N_Vector z) {
+HSTDYN_KERNEL void prod(N_Vector x, N_Vector y, N_Vector z) {
   const sunrealtype *xd = data(x), *yd = data(y);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
-void divide(N_Vector x, N_Vector y, N_Vector z) {
+HSTDYN_KERNEL void divide(N_Vector x, N_Vector y, N_Vector z) {
   const sunrealtype *xd = data(x), *yd = data(y);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
-void scale(sunrealtype c, N_Vector x, N_Vector z) {
+HSTDYN_KERNEL void scale(sunrealtype c, N_Vector x, N_Vector z) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = c * xd[i];
 }
 
-void abs_value(N_Vector x, N_Vector z) {
+HSTDYN_KERNEL void abs_value(N_Vector x, N_Vector z) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 
-void inverse(N_Vector x, N_Vector z) {
+HSTDYN_KERNEL void inverse(N_Vector x, N_Vector z) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
-void add_const(N_Vector x, sunrealtype b, N_Vector z) {
+HSTDYN_KERNEL void add_const(N_Vector x, sunrealtype b, N_Vector z) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
 }
 
-sunrealtype dot(N_Vector x, N_Vector y) {
+HSTDYN_KERNEL sunrealtype dot(N_Vector x, N_Vector y) {
   const sunrealtype *xd = data(x), *yd = data(y);
   sunrealtype s = 0;
   for (sunindextype i = 0, n = len(x); i < n; ++i) s += xd[i] * yd[i];
   return s;
 }
 
-sunrealtype max_norm(N_Vector x) {
+HSTDYN_KERNEL sunrealtype max_norm(N_Vector x) {
   const sunrealtype* xd = data(x);
   sunrealtype m = 0;
   for (sunindextype i = 0, n = len(x); i < n; ++i) m = std::abs(xd[i]) > m ? std::abs(xd[i]) : m;
   return m;
 }
 
-sunrealtype wsqrsum(N_Vector x, N_Vector w) {
+HSTDYN_KERNEL sunrealtype wsqrsum(N_Vector x, N_Vector w) {
   const sunrealtype *xd = data(x), *wd = data(w);
   sunrealtype s = 0;
   for (sunindextype i = 0, n = len(x); i < n; ++i) {
@@ -86,20 +96,20 @@ sunrealtype wrms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(wsqrsum(x, w) / static_cast<sunrealtype>(len(x)));
 }
 
-sunrealtype minimum(N_Vector x) {
+HSTDYN_KERNEL sunrealtype minimum(N_Vector x) {
   const sunrealtype* xd = data(x);
   sunrealtype m = xd[0];
   for (sunindextype i = 1, n = len(x); i < n; ++i) m = xd[i] < m ? xd[i] : m;
   return m;
 }
 
-void compare(sunrealtype c, N_Vector x, N_Vector z) {
+HSTDYN_KERNEL void compare(sunrealtype c, N_Vector x, N_Vector z) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
-int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
+HSTDYN_KERNEL int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   sunrealtype* zd = data(z);
   const sunindextype n = len(z);
   if (nvec == 1) {
@@ -121,7 +131,7 @@ int scale_vector_array(int nvec, sunrealtype* c, N_Vector* X, N_Vector* Z) {
   return 0;
 }
 
-int scale_add_multi(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+HSTDYN_KERNEL int scale_add_multi(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const sunrealtype* xd = data(x);
   const sunindextype n = len(x);
   for (int i = 0; i < nvec; ++i) {
