@@ -209,6 +209,9 @@ TEST(NpyFormatBadInput, DamagedFilesAreRefusedWithTheReason) {
   std::string twice = bytes;
   twice.replace(twice.find("('b', '<f8')"), 12, "('a', '<f8')");
   expect_refused("twice.npy", twice, "field 'a' is given twice");
+  std::string latin = bytes;
+  latin.replace(latin.find("('b', '<f8')"), 12, "('\xbd', '<f8')");
+  expect_refused("latin.npy", latin, "not printable ASCII");
   std::string not_tuple = bytes;
   not_tuple.replace(not_tuple.find("(32,)"), 5, "(32) ");
   expect_refused("not_tuple.npy", not_tuple, "not a tuple");

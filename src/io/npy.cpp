@@ -61,6 +61,8 @@ class Literal {
     std::string out;
     while (i_ < s_.size() && s_[i_] != q) {
       if (s_[i_] == '\\') fail("escapes in strings are not supported");
+      // Versions 1.0 and 2.0 are ASCII; errors quote these strings, so nothing else gets through.
+      if (s_[i_] < 0x20 || s_[i_] > 0x7e) fail("a string has a byte that is not printable ASCII");
       out += s_[i_++];
     }
     if (i_ >= s_.size()) fail("unterminated string");
