@@ -17,19 +17,39 @@ void append_number(std::string& out, double x) {
   out.append(buf, r.ptr);
 }
 
-CsvSink::CsvSink(const std::filesystem::path& file) : file_(file) {
+namespace detail {
+
+OutputFile::OutputFile(const std::filesystem::path& file) : path_(file) {
   f_ = std::fopen(file.c_str(), "wb");
   if (!f_) throw std::runtime_error("cannot write " + file.string());
-  buf_.reserve(1 << 20);
 }
 
-CsvSink::~CsvSink() {
+OutputFile::~OutputFile() {
   if (f_) std::fclose(f_);
 }
 
+void OutputFile::fail() const { throw std::runtime_error("write failed: " + path_.string()); }
+
+void OutputFile::write(const void* data, std::size_t bytes) {
+  if (bytes > 0 && std::fwrite(data, 1, bytes, f_) != bytes) fail();
+}
+
+void OutputFile::rewind() {
+  if (std::fseek(f_, 0, SEEK_SET) != 0) fail();
+}
+
+void OutputFile::close() {
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!closed) fail();
+}
+
+}  // namespace detail
+
+CsvSink::CsvSink(const std::filesystem::path& file) : file_(file) { buf_.reserve(1 << 20); }
+
 void CsvSink::flush() {
-  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
-    throw std::runtime_error("write failed: " + file_.string());
+  file_.write(buf_.data(), buf_.size());
   buf_.clear();
 }
 
@@ -58,26 +78,13 @@ void CsvSink::sample(double t, std::span<const double> values) {
 
 void CsvSink::end() {
   flush();
-  if (std::fclose(f_) != 0) {
-    f_ = nullptr;
-    throw std::runtime_error("write failed: " + file_.string());
-  }
-  f_ = nullptr;
+  file_.close();
 }
 
-NpySink::NpySink(const std::filesystem::path& file) : file_(file) {
-  f_ = std::fopen(file.c_str(), "wb");
-  if (!f_) throw std::runtime_error("cannot write " + file.string());
-  buf_.reserve(1 << 17);
-}
-
-NpySink::~NpySink() {
-  if (f_) std::fclose(f_);
-}
+NpySink::NpySink(const std::filesystem::path& file) : file_(file) { buf_.reserve(1 << 17); }
 
 void NpySink::flush() {
-  if (!buf_.empty() && std::fwrite(buf_.data(), sizeof(double), buf_.size(), f_) != buf_.size())
-    throw std::runtime_error("write failed: " + file_.string());
+  file_.write(buf_.data(), buf_.size() * sizeof(double));
   buf_.clear();
 }
 
@@ -87,8 +94,7 @@ void NpySink::begin(const std::vector<Channel>& channels) {
   // The row count is not known yet: a placeholder preamble of the final length, rewritten at end().
   const std::string pre = npy_preamble(fields_, 0);
   preamble_size_ = pre.size();
-  if (std::fwrite(pre.data(), 1, pre.size(), f_) != pre.size())
-    throw std::runtime_error("write failed: " + file_.string());
+  file_.write(pre.data(), pre.size());
   rows_ = 0;
 }
 
@@ -102,11 +108,10 @@ void NpySink::sample(double t, std::span<const double> values) {
 void NpySink::end() {
   flush();
   const std::string pre = npy_preamble(fields_, rows_);
-  const bool ok = pre.size() == preamble_size_ && std::fseek(f_, 0, SEEK_SET) == 0 &&
-                  std::fwrite(pre.data(), 1, pre.size(), f_) == pre.size();
-  const bool closed = std::fclose(f_) == 0;
-  f_ = nullptr;
-  if (!ok || !closed) throw std::runtime_error("write failed: " + file_.string());
+  if (pre.size() != preamble_size_) throw std::logic_error("npy preamble changed length");
+  file_.rewind();
+  file_.write(pre.data(), pre.size());
+  file_.close();
 }
 
 void StatsSink::begin(const std::vector<Channel>& channels) {

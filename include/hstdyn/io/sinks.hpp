@@ -18,20 +18,38 @@ namespace hstdyn {
 /// Appends x in its shortest form that reads back exactly (std::to_chars).
 void append_number(std::string& out, double x);
 
+namespace detail {
+
+/// A file opened for writing and closed on destruction; every failure throws, naming the file.
+class OutputFile {
+ public:
+  explicit OutputFile(const std::filesystem::path& file);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  void write(const void* data, std::size_t bytes);
+  /// Back to the first byte, to overwrite what was written there.
+  void rewind();
+  void close();
+
+ private:
+  [[noreturn]] void fail() const;
+  std::filesystem::path path_;
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace detail
+
 class CsvSink final : public SampleSink {
  public:
   explicit CsvSink(const std::filesystem::path& file);
-  ~CsvSink() override;
-  CsvSink(const CsvSink&) = delete;
-  CsvSink& operator=(const CsvSink&) = delete;
   void begin(const std::vector<Channel>& channels) override;
   void sample(double t, std::span<const double> values) override;
   void end() override;
 
  private:
   void flush();
-  std::filesystem::path file_;
-  std::FILE* f_ = nullptr;
+  detail::OutputFile file_;
   std::string buf_;
 };
 
@@ -39,17 +57,13 @@ class CsvSink final : public SampleSink {
 class NpySink final : public SampleSink {
  public:
   explicit NpySink(const std::filesystem::path& file);
-  ~NpySink() override;
-  NpySink(const NpySink&) = delete;
-  NpySink& operator=(const NpySink&) = delete;
   void begin(const std::vector<Channel>& channels) override;
   void sample(double t, std::span<const double> values) override;
   void end() override;
 
  private:
   void flush();
-  std::filesystem::path file_;
-  std::FILE* f_ = nullptr;
+  detail::OutputFile file_;
   std::vector<std::string> fields_;
   std::vector<double> buf_;
   std::uint64_t rows_ = 0;
