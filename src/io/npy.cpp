@@ -4,6 +4,7 @@
 #include <bit>
 #include <cctype>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 #include "hstdyn/io/input_error.hpp"
@@ -146,16 +147,14 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
 
   NpyTable t;
   t.data_offset = 8 + static_cast<std::uint64_t>(nlen) + len;
-  bool have_descr = false, have_order = false, have_shape = false;
+  std::set<std::string> seen;
   Literal p(text, file);
   p.expect('{');
   while (!p.accept('}')) {
     const std::string key = p.string();
     p.set_key(key);
     p.expect(':');
-    bool& seen = key == "descr" ? have_descr : key == "fortran_order" ? have_order : have_shape;
-    if ((key == "descr" || key == "fortran_order" || key == "shape") && seen)
-      p.fail("'" + key + "' is given twice");
+    if (!seen.insert(key).second) p.fail("'" + key + "' is given twice");
     if (key == "descr") {
       if (!p.accept('['))
         p.fail("'descr' is not a list of fields: expected a structured array of '<f8' fields, one "
@@ -177,11 +176,10 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
           break;
         }
       }
-      have_descr = true;
     } else if (key == "fortran_order") {
       const std::string w = p.word();
       if (w != "False" && w != "True") p.fail("'fortran_order' must be True or False");
-      have_order = true;  // one dimension: either order is the same layout
+      // One dimension: either order is the same layout.
     } else if (key == "shape") {
       p.expect('(');
       const std::string w = p.word();
@@ -190,7 +188,6 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
       t.rows = std::stoull(w);
       if (!p.accept(',')) p.fail("'shape' is not a tuple: expected (rows,)");
       if (!p.accept(')')) p.fail("'shape' has more than one dimension: expected (rows,)");
-      have_shape = true;
     } else {
       p.fail("unexpected key '" + key + "'");
     }
@@ -201,7 +198,7 @@ NpyTable read_npy_preamble(const std::filesystem::path& file) {
   }
   p.set_key("");
   p.end();
-  if (!have_descr || !have_order || !have_shape)
+  if (seen.size() != 3)
     throw InputError(file, 0, "", ".npy header lacks one of 'descr', 'fortran_order', 'shape'");
   if (t.fields.empty()) throw InputError(file, 0, "", ".npy array has no fields");
   std::error_code ec;
