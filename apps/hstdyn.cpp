@@ -19,6 +19,7 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/report.hpp"
 #include "hstdyn/io/scenario_io.hpp"
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/io/timeseries_file.hpp"
 #include "hstdyn/sim/simulation.hpp"
@@ -71,7 +72,7 @@ int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets,
   const std::string series = npy ? "timeseries.npy" : "timeseries.csv";
   // Claimed and checked before any work; bad settings found by the engine leave nothing behind.
   cli::OutputDir dir(out, force, "run", {series, "summary.json", "scenario.yaml"});
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   cli::throw_if_stopped();
   const fs::path staging = dir.begin();
   std::unique_ptr<SampleSink> file;
@@ -136,7 +137,7 @@ int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets,
 
 int cmd_info(const fs::path& scenario_file, const std::vector<std::string>& sets) {
   Scenario sc = load_scenario(scenario_file, sets);
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   std::cout << info_json(sim);
   return 0;
 }
@@ -172,9 +173,10 @@ int cmd_stability(const fs::path& scenario_file, const std::vector<std::string>&
   Scenario sc = load_scenario(scenario_file, sets);
   RunControl control;
   control.stop = &cli::stop_signal();
-  const StabilityAnalysis a = analyse_stability(sc, v, kStabilitySpeedTolerance, control);
+  const SimulationInputs inputs = load_inputs(sc);
+  const StabilityAnalysis a = analyse_stability(sc, inputs, v, kStabilitySpeedTolerance, control);
   std::optional<NonlinearCritical> nl;
-  if (nonlinear) nl = nonlinear_critical_speed(sc, v.front(), a.critical_speed.value_or(v.back()), {}, control);
+  if (nonlinear) nl = nonlinear_critical_speed(sc, inputs, v.front(), a.critical_speed.value_or(v.back()), {}, control);
   const std::string text = stability_json(sc, a, nl ? &*nl : nullptr);
   cli::throw_if_stopped();  // a stop that came after the last poll: nothing half-reported either
   std::cout << text;
@@ -193,7 +195,7 @@ int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& set
   }
   cli::OutputFile file(out, force, [](const fs::path& p) { return cli::first_line(p) == std::string(track::csv_header); },
                        "a track profile written by hstdyn track");
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const auto [s0, s1] = sim.track_range();
   const track::Irregularity& irr = sim.track().irregularity();
   const std::string text = track::to_csv(irr, s0, s1, irr.left_vertical.spacing());

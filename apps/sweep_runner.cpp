@@ -23,6 +23,7 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/report.hpp"
 #include "hstdyn/io/scenario_io.hpp"
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "output_dir.hpp"
@@ -68,7 +69,7 @@ class TrackCache {
     Entry& e = entries_[g];
     std::lock_guard lock(e.mutex);
     const auto [lo, hi] = tracks_.range(g);
-    if (!e.track) e.track = Simulation::make_track(run.scenario, lo, hi);
+    if (!e.track) e.track = Simulation::make_track(run.scenario, lo, hi, measured_irregularity(run.scenario).get());
     auto t = e.track;
     if (--e.users == 0) e.track.reset();
     return t;
@@ -166,7 +167,7 @@ void run_one(const Sweep& sweep, const SweepRun& run, const fs::path& runs_dir, 
   try {
     OutputDir dir(run_path(runs_dir, run.id), false, "run",
                   {series, "summary.json", "scenario.yaml", "run.json"});
-    Simulation sim(sc, tracks.get(run));
+    Simulation sim = make_simulation(sc, tracks.get(run));
     const fs::path staging = dir.begin();
     std::unique_ptr<SampleSink> file;
     if (npy)

@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/model/data.hpp"
@@ -30,7 +31,7 @@ class NullSink final : public SampleSink {
 };
 
 void BM_RightHandSide(benchmark::State& state) {
-  Simulation sim(scenario({"bearing.model=linear", "fault.type=none"}));
+  Simulation sim = make_simulation(scenario({"bearing.model=linear", "fault.type=none"}));
   const Model& m = sim.model();
   Data d = make_data(m);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * m.nq), ydot(2 * m.nq);
@@ -67,7 +68,7 @@ enum class Output { none, csv, npy };
 
 void run_case(benchmark::State& state, const std::vector<std::string>& sets, Output out) {
   const Scenario sc = scenario(sets);
-  const Simulation sim(sc);
+  const Simulation sim = make_simulation(sc);
   const double t_rhs = rhs_seconds(sim);
   const auto file = std::filesystem::temp_directory_path() /
                     (out == Output::npy ? "hstdyn_bench_timeseries.npy" : "hstdyn_bench_timeseries.csv");

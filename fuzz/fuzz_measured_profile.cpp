@@ -7,6 +7,7 @@
 
 #include "fuzz_input.hpp"
 #include "hstdyn/core/input_error.hpp"
+#include "hstdyn/io/measured_track.hpp"
 #include "hstdyn/track/irregularity.hpp"
 
 using hstdyn::fuzz::finding;

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/bearing/hertz_roller.hpp"
 #include "hstdyn/bearing/paper_fault.hpp"
 #include "hstdyn/io/report.hpp"
@@ -39,7 +40,7 @@ double wrap(double a) { return std::remainder(a, 2 * kPi); }
 using test::contact_speed;
 using test::static_bearing_load;
 
-nlohmann::json info(const Scenario& sc) { return nlohmann::json::parse(info_json(Simulation(sc))); }
+nlohmann::json info(const Scenario& sc) { return nlohmann::json::parse(info_json(make_simulation(sc))); }
 
 nlohmann::json model_entry(const nlohmann::json& j, int bearing) {
   for (const auto& e : j.at("bearing_models"))
@@ -55,7 +56,7 @@ std::string channels(const std::string& extra = "") {
 
 test::MemorySink run(const Scenario& sc) {
   test::MemorySink s;
-  Simulation(sc).run(s);
+  make_simulation(sc).run(s);
   return s;
 }
 
@@ -217,7 +218,7 @@ TEST(RollerDefectChannels, TheRollerOverAnOuterRaceSpallLosesItsLoad) {
   const Scenario sc = roller({"duration_s=0.02", "output.sample_rate_hz=100000", channels(",wheelset1_x,axlebox1_x")});
   const auto& b = sc.vehicle.bearing;
   const double Kn = test::palmgren_kn(b), ca = std::cos(b.contact_angle_outer);
-  const Simulation sim(sc);
+  const Simulation sim = make_simulation(sc);
   const Vec3 delta0 = static_state(sim, 0).delta;
   test::MemorySink s;
   sim.run(s);
@@ -266,7 +267,7 @@ TEST(RollerDefectModel, DefectForceIsTheFaultyLessTheHealthyBearing) {
         if (type == "inner") none.phase = 0;  // the inner race fault's phase is the defect's, not the rollers'
         const HertzRollerBearing faulty(sc.vehicle.bearing, sc.bearing, sc.fault, sc.speed, sc.vehicle.wheel_radius, 0, 1);
         const HertzRollerBearing healthy(sc.vehicle.bearing, sc.bearing, none, sc.speed, sc.vehicle.wheel_radius, 0, 1);
-        const BearingKinematics k0 = static_state(Simulation(sc), 0);
+        const BearingKinematics k0 = static_state(make_simulation(sc), 0);
         int over = 0;
         for (int i = 0; i < 20000; ++i) {
           BearingKinematics k = k0;
@@ -303,7 +304,7 @@ TEST(RollerInfo, ContactLawStiffnessLinesAndDefect) {
   const double q = j.at("static_roller_loads").at(0).at("max_roller_load_N").get<double>();
   EXPECT_NEAR(e.at("max_roller_approach_m").get<double>() / std::pow(q / Kn, 0.9), 1, 1e-9);
   // The stiffness at the static state, against a central difference of the force there.
-  const Simulation sim(sc);
+  const Simulation sim = make_simulation(sc);
   const BearingKinematics k = static_state(sim, 0);
   const BearingModel& model = *sim.model().bearing_models[0];
   for (const auto& [name, axis] : {std::pair{"radial_stiffness_xx_N_per_m", 0}, std::pair{"radial_stiffness_zz_N_per_m", 2}}) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "hstdyn/track/layout.hpp"
 #include "full3d_support.hpp"
@@ -114,14 +115,14 @@ TEST(Curves, TransitionRunSettlesOnTheSteadyCurvingState) {
     run.emplace_back(s);
   const Scenario moving = test::full3d(run), steady = test::full3d(curve);
   test::MemorySink sink;
-  Simulation sim(moving);
+  Simulation sim = make_simulation(moving);
   for (const Body& b : sim.model().bodies)
     for (int c : {kY, kRoll, kYaw})
       if (b.index[c] >= 0) {
         EXPECT_NEAR(sim.statics().q[b.index[c]], 0, 1e-9) << "starts centred: " << b.name << " " << c;
       }
   sim.run(sink);
-  const Simulation still(steady);
+  const Simulation still = make_simulation(steady);
   const Model& m = still.model();
   const auto coord = [&](const std::string& body, int c) {
     const int i = test::coord(m, body, c);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/forces/force_element.hpp"
 #include "hstdyn/model/data.hpp"
 #include "hstdyn/model/dynamics.hpp"
@@ -23,7 +24,7 @@ TEST(Energy, UndampedModelConservesTotalEnergy) {
   p.primary.cx = p.primary.cy = p.primary.cz = 0;
   p.secondary.cx = p.secondary.cy = p.secondary.cz = 0;
   p.bearing.cb = p.bearing.cb_axial = 0;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const int n = m.nq;
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(2 * n);
@@ -39,7 +40,7 @@ TEST(Energy, UndampedModelConservesTotalEnergy) {
 
 TEST(Energy, DampersDissipate) {
   Scenario sc = test::healthy_scenario({"track.enabled=false", "track.runin_m=0"});
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const int n = m.nq;
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(2 * n);
@@ -64,7 +65,7 @@ TEST(Energy, DampersDissipate) {
 TEST(Energy, ElementPowersAddUpToTheWorkRate) {
   for (const char* bearing : {"linear", "hertz-roller"}) {
     Scenario sc = test::healthy_scenario({std::string("bearing.model=") + bearing});
-    Simulation sim(sc);
+    Simulation sim = make_simulation(sc);
     const Model& m = sim.model();
     const int n = m.nq;
     Data d = make_data(m);

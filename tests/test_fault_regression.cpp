@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/analysis/spectral.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "paper_impacts.hpp"
@@ -44,7 +45,7 @@ using Envelope = test::LineSpectrum;
 
 Envelope envelope_of(const Scenario& sc) {
   test::MemorySink sink;
-  Simulation(sc).run(sink);
+  make_simulation(sc).run(sink);
   const auto& a = sink["axlebox" + std::to_string(sc.fault.bearing) + "_az"];
   return test::averaged_envelope(a, sc.output.sample_rate, kBandLo, kBandHi);
 }
@@ -144,7 +145,7 @@ std::string impulse_channels(int bearing) {
 
 // Runs sc into s (channels: impulse_channels) and returns the faulty bearing's impulses.
 std::vector<Impulse> run_impulses(const Scenario& sc, test::MemorySink& s) {
-  const Simulation sim(sc);
+  const Simulation sim = make_simulation(sc);
   sim.run(s);
   const int j = sc.fault.bearing;
   const std::string jb = std::to_string(j), wb = std::to_string((j + 1) / 2);
@@ -274,7 +275,7 @@ TEST_P(FaultVariantLines, InTheFaultyBoxAtTheCharacteristicFrequencies) {
   const Scenario sc = variant_scenario(v, {"duration_s=4", boxes});
   const FaultLines f = fault_lines(v.type, test::kinematic_lines(sc));
   test::MemorySink s;
-  Simulation(sc).run(s);
+  make_simulation(sc).run(s);
   std::vector<Envelope> e;
   for (int k = 1; k <= 8; ++k)
     e.push_back(test::averaged_envelope(s["axlebox" + std::to_string(k) + "_az"], sc.output.sample_rate, kBandLo, kBandHi));

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/comfort_report.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "full3d_support.hpp"
@@ -31,7 +32,7 @@ TEST(FloorComfort, FloorPointsMoveWithTheCarBody) {
        "output.channels=[carbody_x,carbody_y,carbody_z,carbody_roll,carbody_pitch,carbody_yaw,floor_bogie1_ax,"
        "floor_bogie1_ay,floor_bogie1_az]"});
   test::MemorySink s;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   sim.run(s);
   const auto& fp = sim.model().floor_points;
   ASSERT_EQ(fp.size(), 3u);
@@ -73,7 +74,7 @@ TEST(FloorComfort, TheRunReportsItsFloorChannels) {
     const Scenario sc = full ? load_scenario(test::source_path("data/scenarios/crh380a_full3d.yaml"), sets)
                              : test::healthy_scenario(sets);
     test::MemorySink s;
-    Simulation sim(sc);
+    Simulation sim = make_simulation(sc);
     const RunResult res = sim.run(s);
     ASSERT_EQ(res.comfort.size(), 3u);
     EXPECT_TRUE(res.comfort_note.empty());
@@ -97,12 +98,12 @@ TEST(FloorComfort, TheRunReportsItsFloorChannels) {
 }
 
 TEST(FloorComfort, AShortRecordOrTheKeySaysWhy) {
-  Simulation sim(test::healthy_scenario({"duration_s=1", "output.channels=[carbody_az]"}));
+  Simulation sim = make_simulation(test::healthy_scenario({"duration_s=1", "output.channels=[carbody_az]"}));
   test::MemorySink s;
   const RunResult res = sim.run(s);
   EXPECT_TRUE(res.comfort.empty());
   EXPECT_NE(res.comfort_note.find("at least one 5 s window"), std::string::npos) << res.comfort_note;
-  Simulation off(test::healthy_scenario({"duration_s=5.2", "output.channels=[carbody_az]", "comfort.in_summary=false"}));
+  Simulation off = make_simulation(test::healthy_scenario({"duration_s=5.2", "output.channels=[carbody_az]", "comfort.in_summary=false"}));
   const RunResult r2 = off.run(s);
   EXPECT_TRUE(r2.comfort.empty());
   EXPECT_EQ(r2.comfort_note, "comfort.in_summary is false");

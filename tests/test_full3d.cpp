@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/contact/contact_table.hpp"
 #include "hstdyn/contact/wheelset_geometry.hpp"
 #include "hstdyn/io/contact_io.hpp"
@@ -50,7 +51,7 @@ double output(const Model& m, const Data& d, const std::string& name) {
 // eighth of the weight, nothing moves laterally, the wheelsets roll without longitudinal or lateral
 // creep, and each wheelset's lateral forces cancel.
 TEST(Full3d, StaticsOnStraightTrack) {
-  Simulation sim(full3d({}));
+  Simulation sim = make_simulation(full3d({}));
   const Model& m = sim.model();
   const StaticEquilibrium& st = sim.statics();
   const double W = m.total_mass() * m.gravity;
@@ -78,7 +79,8 @@ TEST(Full3d, StaticsOnStraightTrack) {
 
 // Runs of the same profile pair share one set of tables while it is in use; another pair gets its own.
 TEST(Full3d, RunsShareTheirContactTables) {
-  const Simulation a(full3d({})), b(full3d({"speed_kmh=200"})), c(full3d({"contact.back_to_back_mm=1360"}));
+  const Simulation a = make_simulation(full3d({})), b = make_simulation(full3d({"speed_kmh=200"})),
+                   c = make_simulation(full3d({"contact.back_to_back_mm=1360"}));
   EXPECT_EQ(a.model().contact_table.get(), b.model().contact_table.get());
   EXPECT_NE(a.model().contact_table.get(), c.model().contact_table.get());
 }
@@ -91,7 +93,7 @@ TEST(Full3d, SteadyCurvingForceBalance) {
   for (const auto& [kappa, cant] : {std::pair{1 / 7000.0, -0.1}, std::pair{1 / 7000.0, 0.0}}) {
     const Scenario sc = full3d({"speed_kmh=300"});
     auto track = std::make_shared<const track::Track>(track::Layout::constant_curve(kappa, cant));
-    Simulation sim(sc, track);
+    Simulation sim = make_simulation(sc, track);
     const Model& m = sim.model();
     Data d = make_data(m);
     const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nq);
@@ -130,7 +132,7 @@ TEST(Full3d, WheelsetsShiftToThePureRollingLine) {
                         "contact.creep_law=linear", "speed_kmh=200", "curve.radius_m=" + std::to_string(R),
                         "curve.cant_mm=" + std::string(cant), "vehicle.primary.kx_N_per_m=1e4"});
   ASSERT_NEAR(sc.vehicle.gravity, g, 1e-12);
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const double r0 = sc.vehicle.wheel_radius, b = sc.vehicle.contact_semi_span;
   const double lambda = test::cone_kinematics(sc, 1e-3).lambda;
@@ -155,7 +157,7 @@ TEST(Full3d, RunIdHoldsTheContact) {
 // Mirrored in the vertical–longitudinal plane, the car's motion after a lateral kick is the mirror of
 // its motion after the opposite kick: y, roll and yaw change sign, x, z and pitch do not.
 TEST(Full3d, LeftRightSymmetry) {
-  Simulation sim(full3d({"solver.rtol=1e-9", "solver.atol_position_m=1e-13", "solver.atol_velocity_m_s=1e-10"}));
+  Simulation sim = make_simulation(full3d({"solver.rtol=1e-9", "solver.atol_position_m=1e-13", "solver.atol_velocity_m_s=1e-10"}));
   const Model& m = sim.model();
   const int n = m.nq;
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(m.state_size());
@@ -205,7 +207,7 @@ TEST(Full3d, LockedLaterallyIsTheVerticalModel) {
   for (const char* k : {"model=full3d", "lock=lateral", "contact.normal_law=constant", "contact.creep_law=none"})
     sets3.emplace_back(k);
   Scenario s3 = test::healthy_scenario(sets3);
-  Simulation a(s2), b(s3);
+  Simulation a = make_simulation(s2), b = make_simulation(s3);
   const Model& m = a.model();
   const int n = m.nq;
   ASSERT_EQ(n, b.model().nq);
@@ -242,7 +244,7 @@ TEST(Full3d, UndampedWithoutCreepConservesEnergy) {
   p.primary.cx = p.primary.cy = p.primary.cz = 0;
   p.secondary.cx = p.secondary.cy = p.secondary.cz = 0;
   p.bearing.cb = p.bearing.cb_axial = 0;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   ASSERT_EQ(m.nx, 0);
   ASSERT_FALSE(m.gyroscopic.empty());
@@ -256,7 +258,7 @@ TEST(Full3d, UndampedWithoutCreepConservesEnergy) {
 
 // The period of the lateral oscillation of `body` after a lateral offset, from its upward zero crossings.
 double lateral_wavelength(const Scenario& sc, const std::string& body, double distance) {
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const int n = m.nq;
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(2 * n);
@@ -284,7 +286,7 @@ double lateral_wavelength(const Scenario& sc, const std::string& body, double di
 TEST(Full3d, KlingelWavelengthOfAFreeWheelset) {
   for (double cone : {0.05, 0.1}) {
     const Scenario sc = conical_vehicle(false, cone, 36);
-    Simulation sim(sc);
+    Simulation sim = make_simulation(sc);
     const contact::TablePoint p = sim.model().contact_table->lookup(contact::Side::left, 0, 0).tread;
     const double r0 = p.geometry.radius, b = p.geometry.y_track;
     const auto [lambda, kappa] = cone_kinematics(sc, 1e-3);
@@ -303,7 +305,7 @@ TEST(Full3d, KlingelWavelengthOfAFreeWheelset) {
 // f22/f11 = C22/C11 of the contact ellipse.
 TEST(Full3d, RigidBogieWavelengthWithCreepRatio) {
   const Scenario sc = conical_vehicle(true, 0.05, 36);
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const contact::TablePoint p = sim.model().contact_table->lookup(contact::Side::left, 0, 0).tread;
   const double r0 = p.geometry.radius, b = p.geometry.y_track, a = sc.vehicle.semi_wheelbase;
   const auto [lambda, kappa] = cone_kinematics(sc, 1e-3);

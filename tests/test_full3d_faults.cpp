@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "spectral_lines.hpp"
 #include "test_support.hpp"
@@ -39,7 +40,7 @@ FaultCase fault_case(const std::string& fault, std::vector<std::string> sets = {
                              "bearing1_defect_fz]"});
   const Scenario sc = load_scenario(test::source_path("data/scenarios/crh380a_full3d.yaml"), sets);
   test::MemorySink sink;
-  Simulation(sc).run(sink);
+  make_simulation(sc).run(sink);
   const double rate = sc.output.sample_rate;
   const auto column = [&](const char* name) {
     const auto v = sink[name];

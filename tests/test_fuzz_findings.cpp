@@ -13,6 +13,7 @@
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/io/timeseries_file.hpp"
+#include "hstdyn/io/measured_track.hpp"
 #include "hstdyn/track/irregularity.hpp"
 #include "test_support.hpp"
 

@@ -35,6 +35,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/bearing/hertz_roller.hpp"
 #include "hstdyn/io/report.hpp"
 #include "hstdyn/model/dynamics.hpp"
@@ -106,7 +107,7 @@ struct RollerStatics {
 
 RollerStatics roller_statics(const Scenario& sc, int bearing = 0) {
   RollerStatics r;
-  r.sim = std::make_unique<Simulation>(sc);
+  r.sim = std::make_unique<Simulation>(make_simulation(sc));
   const Model& m = r.sim->model();
   r.model = dynamic_cast<const HertzRollerBearing*>(m.bearing_models[static_cast<std::size_t>(bearing)]);
   if (!r.model) throw std::runtime_error("bearing is not a hertz-roller bearing");
@@ -466,7 +467,7 @@ TEST(HertzRollerStiffness, ForceIsTheGradientOfThePotentialEnergy) {
 
 test::MemorySink run(const Scenario& sc) {
   test::MemorySink sink;
-  Simulation(sc).run(sink);
+  make_simulation(sc).run(sink);
   return sink;
 }
 
@@ -815,7 +816,7 @@ TEST(HertzRollerInfo, StaticRollerLoadsAgreeWithHarris) {
   const int Z = sc.vehicle.bearing.rollers_per_row;
   const double cos_a = std::cos(sc.vehicle.bearing.contact_angle_outer);
   {
-    const Simulation sim(sc);
+    const Simulation sim = make_simulation(sc);
     const auto j = nlohmann::json::parse(info_json(sim));
     ASSERT_EQ(j.at("static_roller_loads").size(), 1u) << "only bearing 1 resolves rollers";
     const auto e = roller_info(sim, 1);

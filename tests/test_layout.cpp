@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/forces/element_laws.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/scenario_io.hpp"
@@ -25,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Layout, PresetBodiesStandWhereTheGeometryPutsThem) {
-  Simulation sim(test::healthy_scenario({"track.enabled=false", "vehicle.geometry.semi_wheelbase_m=1.4"}));
+  Simulation sim = make_simulation(test::healthy_scenario({"track.enabled=false", "vehicle.geometry.semi_wheelbase_m=1.4"}));
   const Model& m = sim.model();
   const VehicleParams& p = m.params;
   ASSERT_EQ(m.bodies.size(), 15u);
@@ -85,7 +86,7 @@ TEST(Layout, ATwoAxleCarIsBuiltFromItsOwnLayout) {
   Scenario sc = load_scenario(test::source_path("data/scenarios/default.yaml"),
                               {"vehicle.file=" + vehicle.string(), "bearing.model=linear", "fault.type=none",
                                "track.enabled=false", "duration_s=0.05"});
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   ASSERT_EQ(m.bodies.size(), 7u);
   ASSERT_EQ(m.wheels.size(), 4u);
@@ -198,7 +199,7 @@ TEST(Layout, MaxwellElementsAreALawOfTheLayout) {
     return sc;
   };
   const Scenario sc = scenario(true);
-  Simulation with(sc), without(scenario(false));
+  Simulation with = make_simulation(sc), without = make_simulation(scenario(false));
   const Model& m = with.model();
   EXPECT_EQ(m.nx, 4);
   EXPECT_EQ(m.elements.size(), 32u);
@@ -290,8 +291,8 @@ TEST(Layout, TractionRodsBumpStopsAndAntiRollBarsAreLawsOfTheLayout) {
   EXPECT_DOUBLE_EQ(v.lateral_bump_stop.clearance, 0.025);  // mm on reading, m inside
   EXPECT_FALSE(v.yaw_damper.present || v.lateral_damper.present);
 
-  Simulation with(test::healthy_scenario({"track.enabled=false", "vehicle.file=" + vehicle.string()}));
-  Simulation without(test::healthy_scenario({"track.enabled=false"}));
+  Simulation with = make_simulation(test::healthy_scenario({"track.enabled=false", "vehicle.file=" + vehicle.string()}));
+  Simulation without = make_simulation(test::healthy_scenario({"track.enabled=false"}));
   EXPECT_EQ(with.model().elements.size(), without.model().elements.size() + 6);
   ASSERT_EQ(with.statics().q.size(), without.statics().q.size());
   EXPECT_LT((with.statics().q - without.statics().q).norm(), 1e-12);

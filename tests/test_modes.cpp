@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/sim/modal.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "hstdyn/sim/statics.hpp"
@@ -18,7 +19,7 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
 std::vector<Mode> modes_of(const Scenario& sc) {
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   return natural_modes(sim.model(), sim.t_start(), sim.statics().q);
 }
 
@@ -106,7 +107,7 @@ TEST(ComplexModes, UndampedModelGivesTheNaturalFrequencies) {
   Scenario sc = base();
   for (auto* sd : {&sc.vehicle.primary, &sc.vehicle.secondary}) sd->cx = sd->cy = sd->cz = 0;
   sc.vehicle.bearing.cb = sc.vehicle.bearing.cb_axial = 0;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const auto nat = natural_modes(sim.model(), sim.t_start(), sim.statics().q);
   const auto cpx = complex_modes(sim.model(), sim.t_start(), static_state(sim));
   ASSERT_EQ(cpx.size(), nat.size());
@@ -120,7 +121,7 @@ TEST(ComplexModes, UndampedModelGivesTheNaturalFrequencies) {
 // One method against another: the eigenvalues of [0 I; −M⁻¹K −M⁻¹C], with K and C the statics'
 // tangent matrices of the generalized forces, against those of the right-hand side's Jacobian.
 TEST(ComplexModes, AgreeWithTheStateMatrixFromStiffnessAndDamping) {
-  Simulation sim(base());
+  Simulation sim = make_simulation(base());
   const Model& m = sim.model();
   Eigen::MatrixXd K, C;
   linearise(m, sim.t_start(), sim.statics().q, K, C);
@@ -149,7 +150,7 @@ TEST(ComplexModes, CarBodyBounceDampingRatioInClosedForm) {
   p.primary.kz *= 1e5;
   p.primary.kx *= 1e5;
   p.secondary.kx = 1e-3;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const double w = std::sqrt(4 * p.secondary.kz / p.carbody.mass);
   const double zeta = 4 * p.secondary.cz / (2 * p.carbody.mass * w);
   const ComplexMode* bounce = nullptr;

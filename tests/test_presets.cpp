@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/sim/modal.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "test_support.hpp"
@@ -95,7 +96,7 @@ TEST(Presets, CarryTheirSourcesBogieElements) {
 TEST(Presets, WheelLoadsAddUpToTheWeightOfTheFilesMasses) {
   for (const char* file : kPresets) {
     const Scenario sc = preset_scenario(file);
-    Simulation sim(sc);
+    Simulation sim = make_simulation(sc);
     const VehicleParams& p = sc.vehicle;
     const double g = p.gravity;
     const double W = (p.carbody.mass + 2 * p.bogie.mass + 4 * p.wheelset.mass + 8 * p.axlebox.mass) * g;
@@ -114,7 +115,7 @@ TEST(Presets, WheelLoadsAddUpToTheWeightOfTheFilesMasses) {
 // The file splits each wheelset's mass between it and its two axle boxes; the total is unchanged.
 TEST(Presets, TheBenchmarkVehicleWeighsItsPublishedMasses) {
   const Scenario sc = preset_scenario(kPresets[1]);
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const double published = 32000 + 2 * 2615 + 4 * 1813;  // kg
   EXPECT_NEAR(sim.model().total_mass(), published, 1e-9 * published);
   EXPECT_NEAR(sc.vehicle.wheelset.mass + 2 * sc.vehicle.axlebox.mass, 1813, 1e-9);
@@ -132,7 +133,7 @@ TEST(Presets, CarBodyBounceAndPitchAsARigidBodyOnSecondaryAndPrimarySprings) {
       const VehicleParams& p = sc.vehicle;
       const double ks = 2 * p.secondary.kz, kp = 4 * p.primary.kz, k_end = ks * kp / (ks + kp);
       const double f = std::sqrt(2 * k_end / p.carbody.mass) / kTwoPi;
-      Simulation sim(sc);
+      Simulation sim = make_simulation(sc);
       const auto modes = natural_modes(sim.model(), sim.t_start(), sim.statics().q);
       const Mode* bounce = nearest(modes, "carbody bounce", f);
       ASSERT_NE(bounce, nullptr) << file;
@@ -150,7 +151,7 @@ TEST(Presets, CarBodyBounceAndPitchAsARigidBodyOnSecondaryAndPrimarySprings) {
       const double ks = 2 * p.secondary.kz, kp = 4 * p.primary.kz, k_end = ks * kp / (ks + kp);
       const double lb = p.bogie_semi_spacing;
       const double f = std::sqrt(2 * k_end * lb * lb / p.carbody.Iyy) / kTwoPi;
-      Simulation sim(sc);
+      Simulation sim = make_simulation(sc);
       const auto modes = natural_modes(sim.model(), sim.t_start(), sim.statics().q);
       const Mode* pitch = nearest(modes, "carbody pitch", f);
       ASSERT_NE(pitch, nullptr) << file;
@@ -165,7 +166,7 @@ TEST(Presets, RunInTheVerticalModelWithTheFaultyBearing) {
   for (const char* file : kPresets) {
     const Scenario sc = load_scenario(test::source_path("data/scenarios/default.yaml"),
                                       {"vehicle.file=" + test::source_path(file), "duration_s=0.05"});
-    Simulation sim(sc);
+    Simulation sim = make_simulation(sc);
     test::MemorySink s;
     sim.run(s);
     ASSERT_EQ(s["wheel1_fn"].size(), 500u) << file;

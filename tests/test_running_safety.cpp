@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/analysis/running_safety.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "test_support.hpp"
@@ -69,7 +70,7 @@ TEST(RunningSafety, CentredCarIsSafe) {
                                     {"track.enabled=false", "track.runin_m=0", "fault.type=none", "bearing.model=linear",
                                      "duration_s=1", "output.channels=[carbody_ay]", "output.sample_rate_hz=2000"});
   test::MemorySink sink;
-  const RunResult r = Simulation(sc).run(sink);
+  const RunResult r = make_simulation(sc).run(sink);
   ASSERT_EQ(r.wheel_safety.size(), 8u);
   ASSERT_EQ(r.wheelset_safety.size(), 4u);
   EXPECT_NEAR(r.nadal_limit, nadal_limit(r.flange_angle, 0.3), 1e-12);
@@ -89,7 +90,7 @@ TEST(RunningSafety, CountsContactsBeyondTheTables) {
                                      "contact.roll_range_mrad=0.05", "contact.roll_step_mrad=0.05",
                                      "output.channels=[wheel1_outside_tables]", "output.sample_rate_hz=2000"});
   test::MemorySink sink;
-  const RunResult r = Simulation(sc).run(sink);
+  const RunResult r = make_simulation(sc).run(sink);
   long flagged = 0;
   for (double v : sink["wheel1_outside_tables"]) flagged += v > 0.5 ? 1 : 0;
   EXPECT_GT(flagged, 0);

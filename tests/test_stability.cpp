@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "full3d_support.hpp"
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/contact/contact_table.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/sim/simulation.hpp"
@@ -25,9 +26,9 @@ namespace {
 // (tests/test_full3d.cpp derives it), and very nearly neutrally.
 TEST(Stability, FreeWheelsetHuntsAtItsKinematicFrequency) {
   const Scenario sc = test::conical_vehicle(false, 0.05, 36);
-  const StabilityPoint p = stability_point(sc);
+  const StabilityPoint p = stability_point(sc, load_inputs(sc));
   ASSERT_TRUE(p.hunting.has_value());
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const contact::TablePoint tp = sim.model().contact_table->lookup(contact::Side::left, 0, 0).tread;
   const double r0 = tp.geometry.radius, b = tp.geometry.y_track;
   const auto [lambda, kappa] = test::cone_kinematics(sc, 1e-3);
@@ -43,7 +44,7 @@ struct Response {
   double growth = 0, frequency = 0;
 };
 Response lateral_response(const Scenario& sc, const std::string& body, double seconds, double offset) {
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const int n = m.nq;
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(m.state_size());
@@ -81,7 +82,7 @@ TEST(Stability, SimulationAgreesWithTheLinearCriticalSpeed) {
                                     "contact.back_to_back_mm=1360"});
   std::vector<double> speeds;
   for (double v = 50; v <= 300; v += 25) speeds.push_back(v / 3.6);
-  const StabilityAnalysis a = analyse_stability(sc, speeds);
+  const StabilityAnalysis a = analyse_stability(sc, load_inputs(sc), speeds);
   ASSERT_TRUE(a.critical_speed.has_value());
   ASSERT_TRUE(a.at_critical && a.at_critical->least_damped_lateral);
   EXPECT_LT(std::abs(a.at_critical->least_damped_lateral->mode.damping_ratio), 2e-3);
@@ -89,7 +90,7 @@ TEST(Stability, SimulationAgreesWithTheLinearCriticalSpeed) {
   for (double factor : {0.85, 1.15}) {
     Scenario s = sc;
     s.speed = factor * vc;
-    const StabilityPoint p = stability_point(s);
+    const StabilityPoint p = stability_point(s, load_inputs(s));
     ASSERT_TRUE(p.least_damped_lateral.has_value());
     const Response r = lateral_response(s, "wheelset1", 6.0, 1e-5);
     if (factor < 1) {
@@ -107,22 +108,22 @@ TEST(Stability, SimulationAgreesWithTheLinearCriticalSpeed) {
 TEST(Stability, NonlinearCriticalSpeedBelowTheLinearOne) {
   const Scenario sc = test::full3d({"vehicle.file=" + test::source_path("data/vehicles/paper_hst.yaml"),
                                     "contact.back_to_back_mm=1360"});
-  const StabilityAnalysis a = analyse_stability(sc, {50 / 3.6, 100 / 3.6, 150 / 3.6});
+  const StabilityAnalysis a = analyse_stability(sc, load_inputs(sc), {50 / 3.6, 100 / 3.6, 150 / 3.6});
   ASSERT_TRUE(a.critical_speed.has_value());
-  const NonlinearCritical nl = nonlinear_critical_speed(sc, 50 / 3.6, *a.critical_speed, {0.006, 6, 1e-3, 2 / 3.6});
+  const NonlinearCritical nl = nonlinear_critical_speed(sc, load_inputs(sc), 50 / 3.6, *a.critical_speed, {0.006, 6, 1e-3, 2 / 3.6});
   ASSERT_TRUE(nl.speed.has_value());
   std::printf("linear %.1f km/h, nonlinear %.1f km/h (%d trials)\n", *a.critical_speed * 3.6, *nl.speed * 3.6, nl.trials);
   ASSERT_LT(*nl.speed, *a.critical_speed - 5 / 3.6);
   Scenario s = sc;
   s.speed = 0.5 * (*nl.speed + *a.critical_speed);
-  EXPECT_GT(limit_cycle_amplitude(s, 0.006, 6), 1e-3);
+  EXPECT_GT(limit_cycle_amplitude(s, load_inputs(s), 0.006, 6), 1e-3);
   EXPECT_LT(lateral_response(s, "wheelset1", 6.0, 1e-5).growth, 1.0);
 }
 
 // The CRH-like preset with its yaw dampers is stable at 350 km/h: a lateral disturbance of 3 mm dies out.
 TEST(Stability, CrhLikePresetSettlesAt350) {
   const Scenario sc = test::full3d({"speed_kmh=350"});
-  const StabilityPoint p = stability_point(sc);
+  const StabilityPoint p = stability_point(sc, load_inputs(sc));
   ASSERT_TRUE(p.least_damped_lateral.has_value());
   EXPECT_GT(p.least_damped_lateral->mode.damping_ratio, 0);
   const Response r = lateral_response(sc, "wheelset1", 3.0, 3e-3);
@@ -139,7 +140,7 @@ TEST(Stability, RunSummaryFlagsHunting) {
                                        "fault.type=none", "bearing.model=linear", "duration_s=3",
                                        "output.channels=[bogie1_ay]", "output.sample_rate_hz=2000"});
     test::MemorySink sink;
-    const RunResult r = Simulation(sc).run(sink);
+    const RunResult r = make_simulation(sc).run(sink);
     ASSERT_EQ(r.instability.size(), 2u);
     bool any = false;
     for (const auto& b : r.instability) {
@@ -151,10 +152,10 @@ TEST(Stability, RunSummaryFlagsHunting) {
 }
 
 TEST(Stability, NeedsTheLateralModel) {
-  EXPECT_THROW(stability_point(test::healthy_scenario()), InputError);
+  EXPECT_THROW(stability_point(test::healthy_scenario(), {}), InputError);
   // full3d with every wheelset's lateral motion held: nothing can hunt, refused at `lock`.
   try {
-    stability_point(test::full3d({"lock=lateral"}));
+    stability_point(test::full3d({"lock=lateral"}), {});
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "lock") << e.what();
@@ -170,14 +171,14 @@ TEST(Stability, ObeysAStop) {
   RunControl control;
   control.stop = &stop;
   try {
-    analyse_stability(sc, {100 / 3.6, 200 / 3.6}, kStabilitySpeedTolerance, control);
+    analyse_stability(sc, load_inputs(sc), {100 / 3.6, 200 / 3.6}, kStabilitySpeedTolerance, control);
     ADD_FAILURE() << "not stopped";
   } catch (const RunStopped& e) {
     EXPECT_EQ(e.code(), 15);
     EXPECT_TRUE(std::isnan(e.time()));
   }
   try {
-    limit_cycle_amplitude(sc, 0.006, 6, control);
+    limit_cycle_amplitude(sc, load_inputs(sc), 0.006, 6, control);
     ADD_FAILURE() << "not stopped";
   } catch (const RunStopped& e) {
     EXPECT_EQ(e.code(), 15);
@@ -187,7 +188,7 @@ TEST(Stability, ObeysAStop) {
   std::atomic<int> later{0};
   RunControl during;
   during.stop = &later;
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(sim.model().state_size());
   y0.head(sim.model().nq) = sim.statics().q;
   y0.tail(sim.model().nx) = sim.statics().x;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/model/data.hpp"
 #include "hstdyn/model/dynamics.hpp"
 #include "hstdyn/sim/simulation.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 TEST(Statics, WheelLoadsAddUpToTheWeightAndBearingsCarryTheirShare) {
   Scenario sc = test::healthy_scenario({"track.enabled=false"});
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const auto& st = sim.statics();
   const VehicleParams& p = sc.vehicle;
   const double g = p.gravity;
@@ -36,7 +37,7 @@ TEST(Statics, WheelLoadsAddUpToTheWeightAndBearingsCarryTheirShare) {
 
 TEST(Statics, SpringDeflectionsMatchTheLoadPath) {
   Scenario sc = test::healthy_scenario({"track.enabled=false"});
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   const VehicleParams& p = sc.vehicle;
   const double g = p.gravity;
@@ -59,7 +60,7 @@ TEST(Statics, SpringDeflectionsMatchTheLoadPath) {
 
 TEST(Statics, EquilibriumIsARestState) {
   Scenario sc = test::healthy_scenario();
-  Simulation sim(sc);
+  Simulation sim = make_simulation(sc);
   const Model& m = sim.model();
   Data d = make_data(m);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * m.nq), ydot(2 * m.nq);
@@ -78,7 +79,7 @@ TEST(Statics, CantedCurveLoadsTheRailsWithGravityAndCentripetalAcceleration) {
   const double V = sc.speed, kappa = 1.0 / 7000.0;  // a left-hand curve of 7000 m
   for (double cant : {0.0, -std::atan(0.150 / 1.5)}) {  // none, and 150 mm over 1.5 m, right rail up
     auto track = std::make_shared<const track::Track>(track::Layout::constant_curve(kappa, cant));
-    Simulation sim(sc, track);
+    Simulation sim = make_simulation(sc, track);
     double sum = 0;
     for (double P : sim.statics().wheel_load) sum += P;
     const double want = M * (p.gravity * std::cos(cant) - V * V * kappa * std::sin(cant));

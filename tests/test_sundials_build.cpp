@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/report.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "test_support.hpp"
@@ -12,7 +13,7 @@ namespace hstdyn {
 namespace {
 
 TEST(SundialsBuild, InfoAndSummaryNameTheSundialsCMakeFound) {
-  const Simulation sim(test::default_scenario({"duration_s=0.01", "track.runin_m=10"}));
+  const Simulation sim = make_simulation(test::default_scenario({"duration_s=0.01", "track.runin_m=10"}));
   const nlohmann::json expected = {{"version", HSTDYN_EXPECTED_SUNDIALS_VERSION},
                                    {"build", HSTDYN_EXPECTED_SUNDIALS_BUILD}};
   EXPECT_EQ(nlohmann::json::parse(info_json(sim))["sundials"], expected);

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/npy.hpp"
 #include "hstdyn/io/sinks.hpp"
@@ -182,7 +183,7 @@ TEST(TimeseriesChannels, BothFormatsListTheirChannels) {
 
 // A short simulated run written both ways: every channel equal, bit for bit.
 TEST(NpyFormat, SimulatedRunAgreesWithItsCsv) {
-  const Simulation sim(test::default_scenario({"duration_s=0.01", "track.runin_m=10"}));
+  const Simulation sim = make_simulation(test::default_scenario({"duration_s=0.01", "track.runin_m=10"}));
   const fs::path fc = temp("run.csv"), fn = temp("run.npy");
   {
     CsvSink c(fc);

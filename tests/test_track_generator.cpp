@@ -14,6 +14,7 @@
 
 #include "hstdyn/analysis/spectral.hpp"
 #include "hstdyn/core/input_error.hpp"
+#include "hstdyn/io/measured_track.hpp"
 #include "hstdyn/track/irregularity.hpp"
 #include "hstdyn/track/track.hpp"
 

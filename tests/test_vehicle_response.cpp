@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/analysis/spectral.hpp"
 #include "hstdyn/sim/simulation.hpp"
 #include "test_support.hpp"
@@ -15,7 +16,7 @@ TEST(VehicleResponse, LeftAndRightIdenticalWhenTheirInputsAre) {
   // The vertical model feeds both wheels of a wheelset the same (mean) rail, and the vehicle is
   // symmetric: the left and right axle boxes and bearings must move alike.
   test::MemorySink s;
-  Simulation(test::healthy_scenario({"duration_s=0.5"})).run(s);
+  make_simulation(test::healthy_scenario({"duration_s=0.5"})).run(s);
   for (int w = 1; w <= 4; ++w) {
     const std::string l = "axlebox" + std::to_string(2 * w - 1), r = "axlebox" + std::to_string(2 * w);
     for (const std::string q : {"_az", "_ax"}) {
@@ -49,8 +50,8 @@ void expect_converged(const Scenario& sc, const std::vector<std::string>& channe
   tight.solver.atol_position /= 10;
   tight.solver.atol_velocity /= 10;
   test::MemorySink a, b;
-  Simulation(sc).run(a);
-  Simulation(tight).run(b);
+  make_simulation(sc).run(a);
+  make_simulation(tight).run(b);
   for (const auto& ch : channels) EXPECT_NEAR(a.rms(ch), b.rms(ch), 0.01 * b.rms(ch)) << ch;
 }
 
@@ -67,8 +68,8 @@ TEST(VehicleResponse, IntegrationNoiseIsFarBelowAFaultInTheDemodulationBand) {
   // stay 60 dB below the band content of the paper's 5 mm outer race fault (docs/solver.md).
   test::MemorySink healthy, faulty;
   const Scenario h = test::healthy_scenario({"duration_s=1", "output.channels=[axlebox1_az]"});
-  Simulation(h).run(healthy);
-  Simulation(test::default_scenario({"duration_s=1", "output.channels=[axlebox1_az]"})).run(faulty);
+  make_simulation(h).run(healthy);
+  make_simulation(test::default_scenario({"duration_s=1", "output.channels=[axlebox1_az]"})).run(faulty);
   const double noise = band_rms(healthy["axlebox1_az"], h.output.sample_rate, 400, 2000);
   const double fault = band_rms(faulty["axlebox1_az"], h.output.sample_rate, 400, 2000);
   EXPECT_LT(noise, 1e-3 * fault) << noise << " vs " << fault << " m/s^2";
@@ -90,7 +91,7 @@ TEST(VehicleResponse, DefaultBandKeepsEveryWheelOnTheRail) {
   // The default wavelength band is one a rigid track carries at 350 km/h without contact loss.
   for (int seed : {1, 2, 3}) {
     test::MemorySink s;
-    const auto r = Simulation(test::healthy_scenario({"duration_s=10", "track.seed=" + std::to_string(seed),
+    const auto r = make_simulation(test::healthy_scenario({"duration_s=10", "track.seed=" + std::to_string(seed),
                                                       "output.channels=[wheel1_fn]"})).run(s);
     EXPECT_EQ(r.contact_losses.events, 0) << "seed " << seed;
     EXPECT_EQ(r.contact_losses.samples, 0) << "seed " << seed;
@@ -100,7 +101,7 @@ TEST(VehicleResponse, DefaultBandKeepsEveryWheelOnTheRail) {
 TEST(VehicleResponse, ContactLossesAreCountedWhenWheelsHop) {
   // A 1.5 m shortest wavelength makes the wheels hop on a rigid track: the summary must say so.
   test::MemorySink s;
-  const auto r = Simulation(test::healthy_scenario({"duration_s=2", "track.lambda_min_m=1.5",
+  const auto r = make_simulation(test::healthy_scenario({"duration_s=2", "track.lambda_min_m=1.5",
                                                     "output.channels=[wheel1_fn]"})).run(s);
   EXPECT_GT(r.contact_losses.events, 0);
   long zero = 0;

@@ -3,14 +3,15 @@
 #include "hstdyn/contact/wheelset_geometry.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <mutex>
 
 #include "hstdyn/contact/profile_pair.hpp"
 #include "hstdyn/io/scenario_io.hpp"
+#include "hstdyn/util/shortest_number.hpp"
 #include "io/csv_reader.hpp"
 #include "io/input_file.hpp"
+#include "io/scenario_json.hpp"
 #include "yaml_tree.hpp"
 #include "yaml_values.hpp"
 
@@ -191,21 +192,13 @@ contact::ContactMaterial contact_material(const ContactSettings& c) { return {c.
 
 namespace {
 
-// What a scenario's contact tables depend on: the contact settings, the nominal radius, where the
-// built-in profiles are found (beside the vehicle file) and the given profile files' bytes.
-std::string table_key(const Scenario& s) {
-  const ContactSettings& c = s.contact;
-  std::string k;
-  char buf[32];
-  for (double x : {c.wheel_conicity, c.rail_inclination, c.gauge, c.gauge_depth, c.back_to_back, c.friction,
-                   c.young_modulus, c.poisson, c.lateral_range, c.lateral_step, c.roll_range, c.roll_step,
-                   s.vehicle.wheel_radius}) {
-    std::snprintf(buf, sizeof buf, "%.17g,", x);
-    k += buf;
-  }
-  k += std::to_string(static_cast<int>(c.wheel_profile)) + "," + std::to_string(static_cast<int>(c.rail_profile)) +
-       "," + s.vehicle_file.parent_path().string() + "\n";
-  for (const auto& f : {c.wheel_file, c.rail_file}) {
+// What a scenario's contact tables depend on: its `contact` section (as its canonical JSON, so that
+// a key added there is part of it), the nominal radius and the folder of the built-in profiles
+// (beside the vehicle file), both from the vehicle, and the given profile files' bytes.
+std::string setup_key(const Scenario& s) {
+  std::string k = io_detail::scenario_json(s).at("contact").dump();
+  k += "\n" + shortest(s.vehicle.wheel_radius) + "\n" + s.vehicle_file.parent_path().string() + "\n";
+  for (const auto& f : {s.contact.wheel_file, s.contact.rail_file}) {
     if (f.empty()) continue;
     io_detail::InputFile in(f, 64ull << 20, "cannot read the profile");
     k += f.string() + "\n" + in.read_all() + "\n";
@@ -213,33 +206,47 @@ std::string table_key(const Scenario& s) {
   return k;
 }
 
+// One scenario's pairs and tables; a ContactSetup's two pointers share its ownership.
+struct SetupEntry {
+  ContactPairs pairs;
+  std::shared_ptr<const contact::ContactTable> table;
+};
+
 }  // namespace
 
-std::shared_ptr<const contact::ContactTable> build_contact_table(const Scenario& s) {
+ContactSetup build_contact_setup(const Scenario& s) {
   // The runs of a sweep share their tables: built once per profile pair while one is in use, and
   // the most recent kept, so that runs one after the other (-j 1) build them once too.
   static std::mutex mutex;
-  static std::map<std::string, std::weak_ptr<const contact::ContactTable>> cache;
-  static std::shared_ptr<const contact::ContactTable> last;
-  const std::string key = table_key(s);
+  static std::map<std::string, std::weak_ptr<const SetupEntry>> cache;
+  static std::shared_ptr<const SetupEntry> last;
+  const auto setup_of = [](const std::shared_ptr<const SetupEntry>& e) {
+    return ContactSetup{std::shared_ptr<const ContactPairs>(e, &e->pairs),
+                        std::shared_ptr<const contact::ContactTable>(e, e->table.get())};
+  };
+  const std::string key = setup_key(s);
   {
     const std::lock_guard<std::mutex> lock(mutex);
-    if (auto hit = cache[key].lock()) return hit;
+    if (auto hit = cache[key].lock()) return setup_of(hit);
   }
-  const ContactPairs pairs = load_contact_pairs(s);
+  ContactPairs pairs = load_contact_pairs(s);
+  std::shared_ptr<const contact::ContactTable> table;
   try {
     const auto& c = s.contact;
     contact::check_wheelset(contact::rigid_sweep(pairs.left, pairs.right, c.lateral_range, c.lateral_step),
                             pairs.left.wheel().flanged);
-    auto table = contact::ContactTable::build(pairs.left, pairs.right, contact_grid(c), contact_material(c));
-    const std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = table;
-    last = table;
-    return table;
+    table = contact::ContactTable::build(pairs.left, pairs.right, contact_grid(c), contact_material(c));
   } catch (const contact::ContactSetupError& e) {
     throw contact_input_error(s, e);
   }
+  const auto done = std::make_shared<const SetupEntry>(SetupEntry{std::move(pairs), std::move(table)});
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = done;
+  last = done;
+  return setup_of(done);
 }
+
+std::shared_ptr<const contact::ContactTable> build_contact_table(const Scenario& s) { return build_contact_setup(s).table; }
 
 InputError contact_input_error(const Scenario& s, const contact::ContactSetupError& e) {
   using S = contact::ContactSetting;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "hstdyn/core/input_error.hpp"
-#include "io/utf8.hpp"
+#include "core/utf8.hpp"
 
 namespace hstdyn::io_detail {
 
@@ -70,12 +70,12 @@ bool CsvReader::next(std::vector<double>& row, std::size_t n, bool exact) {
       double v = 0;
       const auto r = std::from_chars(field.data(), field.data() + field.size(), v);
       if (r.ec == std::errc::result_out_of_range)
-        fail(escape_bytes(header_[col]), "column " + std::to_string(col + 1) + ": " + quoted_field(field) +
+        fail(hstdyn::text::escape_bytes(header_[col]), "column " + std::to_string(col + 1) + ": " + quoted_field(field) +
                                              " is out of the range of a double");
       if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size())
-        fail(escape_bytes(header_[col]),
+        fail(hstdyn::text::escape_bytes(header_[col]),
              "column " + std::to_string(col + 1) + ": " + quoted_field(field) + " is not a number");
-      if (!std::isfinite(v)) fail(escape_bytes(header_[col]), "column " + std::to_string(col + 1) + " is not finite");
+      if (!std::isfinite(v)) fail(hstdyn::text::escape_bytes(header_[col]), "column " + std::to_string(col + 1) + " is not finite");
       row[col] = v;
     }
     ++col;

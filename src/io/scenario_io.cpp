@@ -19,7 +19,7 @@
 #include "hstdyn/model/model.hpp"
 #include "hstdyn/model/vehicle_keys.hpp"
 #include "hstdyn/track/irregularity.hpp"
-#include "io/utf8.hpp"
+#include "core/utf8.hpp"
 #include "io/layout_io.hpp"
 #include "io/scenario_build.hpp"
 #include "io/scenario_keys.hpp"
@@ -545,13 +545,13 @@ void check_contact(const YamlNode& root, Scenario& s) {
 // before the run rather than failing to be written after it.
 void require_utf8_path(const fs::path& p, const YamlNode* at, const std::string& key) {
   const std::string& text = p.native();
-  if (io_detail::first_invalid_utf8(text) == std::string::npos) return;
-  const std::string what = "the path '" + shown(io_detail::escape_bytes(text), kShownPathChars) +
+  if (hstdyn::text::first_invalid_utf8(text) == std::string::npos) return;
+  const std::string what = "the path '" + shown(hstdyn::text::escape_bytes(text), kShownPathChars) +
                            "' is not valid UTF-8; hstdyn records paths in summary.json and "
                            "scenario.yaml, which are UTF-8: rename it";
   // Named escaped: the raw bytes would not print.
   if (at != nullptr) fail(*at, key, what);
-  throw InputError(io_detail::escape_bytes(text), 0, key, what);
+  throw InputError(hstdyn::text::escape_bytes(text), 0, key, what);
 }
 
 // The run's predicted cost against its limits: the simulated span, and the fewest steps a largest

@@ -10,7 +10,7 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/timeseries_file.hpp"
 #include "hstdyn/util/shortest_number.hpp"
-#include "io/utf8.hpp"
+#include "core/utf8.hpp"
 
 namespace hstdyn::detail {
 

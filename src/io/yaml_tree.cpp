@@ -12,7 +12,7 @@
 
 #include "hstdyn/core/input_error.hpp"
 #include "io/input_file.hpp"
-#include "io/utf8.hpp"
+#include "core/utf8.hpp"
 
 namespace hstdyn::io_detail {
 
@@ -81,7 +81,7 @@ class TreeBuilder : public YAML::EventHandler {
     check_anchor(mark, anchor);
     check_tag(mark, tag);
     // The text was UTF-8; what yaml-cpp made of it must be too, as every output that quotes it is.
-    if (first_invalid_utf8(value) != std::string::npos)
+    if (hstdyn::text::first_invalid_utf8(value) != std::string::npos)
       fail(mark.line, "a scalar decodes to bytes that are not UTF-8 (" + shown(value) + ")");
     YamlNode n = make(YamlNode::Kind::scalar, mark);
     n.quoted = tag == "!";
@@ -204,7 +204,7 @@ namespace {
 // a control character other than tab and line ends, which YAML allows only escaped (YAML 1.2,
 // 5.1) and which yaml-cpp mishandles (a NUL in a plain scalar came out as a lone byte 0xa0).
 void require_utf8(std::string_view text, const std::filesystem::path& file) {
-  const std::size_t invalid = first_invalid_utf8(text);
+  const std::size_t invalid = hstdyn::text::first_invalid_utf8(text);
   const auto control = std::find_if(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(
                                                      std::min(invalid, text.size())), [](char c) {
     return (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f;
@@ -212,7 +212,7 @@ void require_utf8(std::string_view text, const std::filesystem::path& file) {
   const std::size_t bad = static_cast<std::size_t>(control - text.begin());
   if (bad >= text.size()) return;
   const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
-  const std::string byte = escape_bytes(text.substr(bad, 1));
+  const std::string byte = hstdyn::text::escape_bytes(text.substr(bad, 1));
   throw InputError(file, file.empty() ? 0 : static_cast<int>(line), "",
                    bad == invalid ? "not valid UTF-8 (byte " + byte + "); YAML text must be UTF-8"
                                   : "a control character (byte " + byte + "); YAML allows it only "

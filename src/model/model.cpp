@@ -15,7 +15,6 @@
 #include "hstdyn/model/vehicle_keys.hpp"
 #include "hstdyn/forces/spring_damper.hpp"
 #include "hstdyn/forces/wheel_rail_contact.hpp"
-#include "hstdyn/io/contact_io.hpp"
 #include "hstdyn/track/track.hpp"
 
 namespace hstdyn {
@@ -160,7 +159,11 @@ std::shared_ptr<const Model> build_model(const Scenario& sc, std::shared_ptr<con
   m->wheel_radius = p.wheel_radius;
   m->gravity = p.gravity;
   m->track = track ? std::move(track) : std::make_shared<const track::Track>();
-  if (sc.model != ModelKind::vertical2d) m->contact_table = contact_table ? std::move(contact_table) : build_contact_table(sc);
+  if (sc.model != ModelKind::vertical2d) {
+    if (!contact_table)
+      throw std::invalid_argument("a full3d model needs the contact tables of its profile pair (io/simulation_inputs.hpp)");
+    m->contact_table = std::move(contact_table);
+  }
 
   // Bodies, from the layout, in its order.
   const LayoutPositions pos = evaluate_layout(p);

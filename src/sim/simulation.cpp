@@ -15,7 +15,6 @@
 #include "hstdyn/model/data.hpp"
 #include "hstdyn/model/dynamics.hpp"
 #include "hstdyn/io/comfort_report.hpp"
-#include "hstdyn/io/npy.hpp"
 #include "hstdyn/track/spectrum.hpp"
 
 namespace hstdyn {
@@ -38,16 +37,12 @@ track::Layout layout_of(const CurveSettings& c) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& sc, std::shared_ptr<const track::Track> track)
-    : scenario_(sc), track_(std::move(track)) {
+Simulation::Simulation(const Scenario& sc, SimulationInputs inputs) : scenario_(sc), track_(std::move(inputs.track)) {
   try {
-    build();
+    build(inputs);
   } catch (const InputError& e) {
     // The engine knows the key at fault, the loader knew where it was given: name the line.
-    if (!e.file().empty() || e.line() > 0) throw;
-    const auto it = sc.origins.find(e.key());
-    if (it == sc.origins.end()) throw InputError(sc.source, 0, e.key(), e.detail());
-    throw InputError(it->second.file, it->second.line, e.key(), e.detail());
+    throw located(sc, e);
   }
 }
 
@@ -58,12 +53,15 @@ std::pair<double, double> Simulation::track_range(const Scenario& sc) {
   return {(L > 0 ? s_a - (x_first - x_last) : x_last) - kTrackMargin, x_first + sc.speed * sc.duration + kTrackMargin};
 }
 
-std::shared_ptr<const track::Track> Simulation::make_track(const Scenario& sc, double s_begin, double s_end) {
+std::shared_ptr<const track::Track> Simulation::make_track(const Scenario& sc, double s_begin, double s_end,
+                                                           const track::Irregularity* measured) {
   const track::Layout layout = layout_of(sc.curve);
   if (!sc.track.enabled) return std::make_shared<const track::Track>(layout);
   track::Irregularity irr;
   if (sc.track.spectrum == "measured") {
-    irr = track::read_measured_csv(sc.track.file);
+    if (measured == nullptr)
+      throw std::invalid_argument("a measured track needs its irregularity read (io/simulation_inputs.hpp)");
+    irr = *measured;
   } else {
     irr = track::generate(track::find_spectrum(sc.track.spectrum), sc.track.lambda_min, sc.track.lambda_max,
                           sc.track.seed, s_begin, s_end, sc.track.spacing);
@@ -74,11 +72,11 @@ std::shared_ptr<const track::Track> Simulation::make_track(const Scenario& sc, d
   return std::make_shared<const track::Track>(std::move(irr), layout);
 }
 
-void Simulation::build() {
+void Simulation::build(const SimulationInputs& inputs) {
   const Scenario& sc = scenario_;
   t_start_ = run_interval(sc).first;
   std::tie(s_begin_, s_end_) = track_range(sc);
-  if (!track_) track_ = make_track(sc, s_begin_, s_end_);
+  if (!track_) track_ = make_track(sc, s_begin_, s_end_, inputs.measured_track.get());
   if (!track_->smooth()) {
     const auto& lv = track_->irregularity().left_vertical;
     if (lv.s0() > s_begin_ || lv.s_end() < s_end_) {
@@ -97,7 +95,7 @@ void Simulation::build() {
   reference.bearing.model = reference_bearing_model();
   reference.bearing.per_bearing.assign(reference.bearing.per_bearing.size(), "");
   reference.fault.type = FaultType::none;
-  const auto reference_model = build_model(reference, track_);
+  const auto reference_model = build_model(reference, track_, nullptr, inputs.contact_table);
   if (track_->layout().straight()) {
     statics_ = solve_static(*reference_model, t_start_);
   } else {
@@ -111,40 +109,11 @@ void Simulation::build() {
   }
   model_ = build_model(sc, track_, &statics_.bearing_force, reference_model->contact_table);
   channels_ = resolve_channels(*model_, sc.output.channels);
-  check_output_size();
   // The paper's impulses are an excitation, not part of the equilibrium; a roller bearing's contacts
   // are.
   bool contacts_change_statics = false;
   for (const BearingModel* bm : model_->bearing_models) contacts_change_statics |= bm->resolves_contacts();
   if (contacts_change_statics) statics_ = solve_static(*model_, t_start_, *reference_model, statics_.q);
-}
-
-void Simulation::check_output_size() const {
-  const Scenario& sc = scenario_;
-  // The CSV's widest number (a shortest double and its separator) is 25 bytes; .npy writes 8.
-  const double per_value = sc.output.format == TimeseriesFormat::npy ? 8.0 : 25.0;
-  const double samples = std::max(1.0, std::round(sc.duration * sc.output.sample_rate));
-  const double bytes = samples * static_cast<double>(channels_.size() + 1) * per_value;
-  if (bytes > sc.limits.max_output_bytes) {
-    const auto gb = [](double b) { return std::to_string(b * 1e-9); };
-    throw InputError({}, 0, "limits.max_output_gb",
-                     "the time series would take up to " + gb(bytes) + " GB (" +
-                         std::to_string(static_cast<long long>(samples)) + " samples of " +
-                         std::to_string(channels_.size()) + " channels), more than limits.max_output_gb = " +
-                         gb(sc.limits.max_output_bytes) +
-                         " GB; lower the sample rate, the duration or the channels, or raise the limit");
-  }
-  if (sc.output.format == TimeseriesFormat::npy) {
-    std::vector<std::string> fields{"time_s"};
-    for (const Channel& c : channels_) fields.push_back(c.name);
-    const std::size_t header = npy_header_size(fields);
-    if (header > kNumpyMaxHeaderSize)
-      throw InputError({}, 0, "output.channels",
-                       "these " + std::to_string(channels_.size()) + " channels need a .npy header of " +
-                           std::to_string(header) + " bytes, more than the " + std::to_string(kNumpyMaxHeaderSize) +
-                           " that numpy.load reads without max_header_size; record fewer channels, or "
-                           "output.format csv");
-  }
 }
 
 std::unique_ptr<CvodeIntegrator> Simulation::make_integrator(const Eigen::VectorXd& y0) const {

@@ -8,7 +8,7 @@
 #include "hstdyn/contact/equivalent_conicity.hpp"
 #include "hstdyn/contact/wheelset_geometry.hpp"
 #include "hstdyn/core/input_error.hpp"
-#include "hstdyn/io/contact_io.hpp"
+#include "hstdyn/contact/contact_pairs.hpp"
 #include "hstdyn/model/model.hpp"
 #include "hstdyn/sim/simulation.hpp"
 
@@ -64,6 +64,9 @@ Scenario running_scenario(const Scenario& sc) {
   return s;
 }
 
+// The inputs of the running state: its track is its own (smooth and straight).
+SimulationInputs running_inputs(const SimulationInputs& in) { return {nullptr, nullptr, in.contact_pairs, in.contact_table}; }
+
 StabilityPoint point_of(const Model& m, const Eigen::VectorXd& y0) {
   StabilityPoint p;
   p.speed = m.speed;
@@ -82,7 +85,7 @@ StabilityPoint point_of(const Model& m, const Eigen::VectorXd& y0) {
 // Models of one scenario at other speeds, from its one static equilibrium and contact tables.
 class SpeedFamily {
  public:
-  explicit SpeedFamily(const Scenario& sc) : base_(running_scenario(sc)), sim_(base_) {
+  SpeedFamily(const Scenario& sc, const SimulationInputs& in) : base_(running_scenario(sc)), sim_(base_, running_inputs(in)) {
     y0_ = Eigen::VectorXd::Zero(sim_.model().state_size());
     y0_.head(sim_.model().nq) = sim_.statics().q;
     y0_.tail(sim_.model().nx) = sim_.statics().x;
@@ -100,10 +103,11 @@ class SpeedFamily {
   Eigen::VectorXd y0_;
 };
 
-ConicityFigures conicity(const Scenario& sc) {
-  const ContactPairs pairs = load_contact_pairs(sc);
+ConicityFigures conicity(const Scenario& sc, const SimulationInputs& in) {
+  if (!in.contact_pairs) throw std::invalid_argument("stability needs the scenario's contact pairs (io/simulation_inputs.hpp)");
+  const ContactPairs& pairs = *in.contact_pairs;
   ConicityFigures c;
-  try {
+  {
     constexpr double h = 1e-4;  // m
     const double dr_p = contact::rigid_wheelset(pairs.left, pairs.right, h).delta_r;
     const double dr_m = contact::rigid_wheelset(pairs.left, pairs.right, -h).delta_r;
@@ -112,8 +116,6 @@ ConicityFigures conicity(const Scenario& sc) {
     std::vector<double> y, dr;
     for (const auto& w : sweep) y.push_back(w.y), dr.push_back(w.delta_r);
     c.equivalent_3mm = contact::equivalent_conicity(y, dr, 0.003);
-  } catch (const contact::ContactSetupError& e) {
-    throw contact_input_error(sc, e);
   }
   return c;
 }
@@ -143,13 +145,13 @@ ClassifiedMode classify(const Model& m, const ComplexMode& mode) {
   return c;
 }
 
-StabilityPoint stability_point(const Scenario& sc) { return SpeedFamily(sc).at(sc.speed); }
+StabilityPoint stability_point(const Scenario& sc, const SimulationInputs& in) { return SpeedFamily(sc, in).at(sc.speed); }
 
-StabilityAnalysis analyse_stability(const Scenario& sc, const std::vector<double>& speeds, double tol,
-                                    const RunControl& control) {
-  const SpeedFamily family(sc);
+StabilityAnalysis analyse_stability(const Scenario& sc, const SimulationInputs& in, const std::vector<double>& speeds,
+                                    double tol, const RunControl& control) {
+  const SpeedFamily family(sc, in);
   StabilityAnalysis a;
-  a.conicity = conicity(sc);
+  a.conicity = conicity(sc, in);
   for (double v : speeds) {
     poll(control);
     a.points.push_back(family.at(v));
@@ -180,8 +182,9 @@ StabilityAnalysis analyse_stability(const Scenario& sc, const std::vector<double
   return a;
 }
 
-double limit_cycle_amplitude(const Scenario& sc, double disturbance, double seconds, const RunControl& control) {
-  const Simulation sim(running_scenario(sc));
+double limit_cycle_amplitude(const Scenario& sc, const SimulationInputs& in, double disturbance, double seconds,
+                             const RunControl& control) {
+  const Simulation sim(running_scenario(sc), running_inputs(in));
   poll(control);
   const Model& m = sim.model();
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(m.state_size());
@@ -204,15 +207,15 @@ double limit_cycle_amplitude(const Scenario& sc, double disturbance, double seco
   return amp;
 }
 
-NonlinearCritical nonlinear_critical_speed(const Scenario& sc, double low, double high, const NonlinearTrials& trials,
-                                           const RunControl& control) {
+NonlinearCritical nonlinear_critical_speed(const Scenario& sc, const SimulationInputs& in, double low, double high,
+                                           const NonlinearTrials& trials, const RunControl& control) {
   const double amplitude = trials.amplitude, tol = trials.speed_tolerance;
   NonlinearCritical r;
   const auto lives = [&](double v, double* amp) {
     Scenario s = sc;
     s.speed = v;
     ++r.trials;
-    *amp = limit_cycle_amplitude(s, trials.disturbance, trials.seconds, control);
+    *amp = limit_cycle_amplitude(s, in, trials.disturbance, trials.seconds, control);
     return *amp > amplitude;
   };
   double a_hi = 0, a_lo = 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <hstdyn/io/scenario_io.hpp>
+#include <hstdyn/io/simulation_inputs.hpp>
 #include <hstdyn/sim/simulation.hpp>
 
 namespace {
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
   try {
     const hstdyn::Scenario scenario =
         hstdyn::load_scenario(argv[1], {"duration_s=0.05", "track.runin_m=10"});
-    const hstdyn::Simulation sim(scenario);
+    const hstdyn::Simulation sim = hstdyn::make_simulation(scenario);
     RmsSink sink("axlebox1_az");
     const hstdyn::RunResult result = sim.run(sink);
     const double rms = sink.rms();

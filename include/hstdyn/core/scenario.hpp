@@ -14,6 +14,8 @@
 #include "hstdyn/contact/creep.hpp"
 #include "hstdyn/model/vehicle_params.hpp"
 
+#include "hstdyn/core/input_error.hpp"
+
 namespace hstdyn {
 
 /// Which coordinates of the one assembly are active (model/model.cpp, the kind switch): the
@@ -171,5 +173,9 @@ struct Scenario {
   RunLimits limits;
   ContactSettings contact;
 };
+
+/// An InputError the engine raised at a key without its place (empty file, line 0), placed where the
+/// scenario gave that key (its origins), else at the scenario's file; any other error as it is.
+InputError located(const Scenario& scenario, const InputError& error);
 
 }  // namespace hstdyn

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hstdyn/contact/contact_pairs.hpp"
 #include "hstdyn/contact/contact_table.hpp"
 #include "hstdyn/contact/wheel_rail_pair.hpp"
 #include "hstdyn/core/input_error.hpp"
@@ -37,19 +38,23 @@ contact::RailHeadDefinition read_rail_definition(const std::filesystem::path& fi
 
 /// The wheel and rail profiles a scenario's contact keys choose, and the pairs placed by its gauge,
 /// back-to-back distance and the vehicle's nominal rolling radius (geometry.wheel_radius_m).
-struct ContactPairs {
-  contact::WheelRailPair left, right;
-};
 ContactPairs load_contact_pairs(const Scenario& s);
 
 /// The table grid and material of a scenario's contact keys.
 contact::TableGrid contact_grid(const ContactSettings& c);
 contact::ContactMaterial contact_material(const ContactSettings& c);
 
-/// The scenario's contact tables, its wheelset checked to sit in the gauge (check_wheelset). Every
-/// problem is an InputError at the key it lies in. Tables are shared: while one is in use (and the
-/// most recently built, always), a scenario with the same contact settings, nominal radius and
-/// profiles gets the same tables (thread-safe).
+/// The scenario's profile pairs and their contact tables, its wheelset checked to sit in the gauge
+/// (check_wheelset). Every problem is an InputError at the key it lies in. Both are shared: while
+/// they are in use (and the most recently built, always), a scenario with the same `contact` section
+/// (its canonical JSON), nominal radius, profile files and folder of built-in profiles gets the
+/// same (thread-safe).
+struct ContactSetup {
+  std::shared_ptr<const ContactPairs> pairs;
+  std::shared_ptr<const contact::ContactTable> table;
+};
+ContactSetup build_contact_setup(const Scenario& s);
+/// Its tables alone.
 std::shared_ptr<const contact::ContactTable> build_contact_table(const Scenario& s);
 
 /// A ContactSetupError as an InputError at the scenario key it blames (its file and line).

@@ -176,9 +176,8 @@ std::array<bool, 6> active_coords(ModelKind kind, BodyKind body, CoordinateLock 
 /// by its law (forces/element_laws.hpp). Bearing models come from the registry
 /// (bearing/registry.hpp); those that depend on the bearings' static loads get them from
 /// `static_bearing_forces` (force of journal k on axle box k, N), or zero when it is null. Throws
-/// InputError naming fault.bearing for a fault in a bearing the vehicle does not have. full3d's
-/// contact tables are `contact_table` when given (another model's of the same scenario), else built
-/// from the scenario's `contact` keys (an InputError at the key a problem lies in).
+/// InputError naming fault.bearing for a fault in a bearing the vehicle does not have. full3d needs
+/// `contact_table`, the tables of the scenario's profile pair (std::invalid_argument without them).
 std::shared_ptr<const Model> build_model(const Scenario& scenario, std::shared_ptr<const track::Track> track,
                                          const std::vector<Vec3>* static_bearing_forces = nullptr,
                                          std::shared_ptr<const contact::ContactTable> contact_table = nullptr);

@@ -31,6 +31,8 @@
 namespace hstdyn {
 
 class SpatialWheelRail;
+struct ContactPairs;
+namespace contact { class ContactTable; }
 
 /// Receives the samples of a run.
 class SampleSink {
@@ -113,18 +115,31 @@ class RunStopped : public std::runtime_error {
   int code_;
 };
 
+/// What a run takes from outside the engine, which reads no file: the io layer loads them
+/// (io/simulation_inputs.hpp), and runs that agree on them share them.
+struct SimulationInputs {
+  /// The track; null: make_track's for the scenario, covering at least track_range.
+  std::shared_ptr<const track::Track> track;
+  /// The measured irregularity of `track.spectrum: measured` (needed without `track`).
+  std::shared_ptr<const track::Irregularity> measured_track;
+  /// full3d's wheel–rail pairs and their contact tables (the tables needed there).
+  std::shared_ptr<const ContactPairs> contact_pairs;
+  std::shared_ptr<const contact::ContactTable> contact_table;
+};
+
 class Simulation {
  public:
-  /// Builds the track (unless given: make_track's for this scenario, covering at least
-  /// track_range), the model and the static equilibrium. Throws InputError for bad settings.
-  explicit Simulation(const Scenario& scenario, std::shared_ptr<const track::Track> track = nullptr);
+  /// Builds the track (unless given), the model and the static equilibrium. Throws InputError for
+  /// bad settings, std::invalid_argument for an input the scenario needs and `inputs` lacks.
+  explicit Simulation(const Scenario& scenario, SimulationInputs inputs = {});
 
   /// Track interval [s_begin, s_end] (m) a run of this scenario needs.
   static std::pair<double, double> track_range(const Scenario& scenario);
   /// The scenario's track over [s_begin, s_end], run-in taper applied: runs whose track settings,
   /// run-in and wheelbase agree can share one covering all their ranges (the profile at s does
-  /// not depend on the interval asked for).
-  static std::shared_ptr<const track::Track> make_track(const Scenario& scenario, double s_begin, double s_end);
+  /// not depend on the interval asked for). `measured`: the irregularity of a measured spectrum.
+  static std::shared_ptr<const track::Track> make_track(const Scenario& scenario, double s_begin, double s_end,
+                                                        const track::Irregularity* measured = nullptr);
 
   const Scenario& scenario() const { return scenario_; }
   const Model& model() const { return *model_; }
@@ -148,8 +163,7 @@ class Simulation {
                         const RunControl& control = {}) const;
 
  private:
-  void build();
-  void check_output_size() const;
+  void build(const SimulationInputs& inputs);
   void running_safety(const std::vector<const SpatialWheelRail*>& wheels, const std::vector<std::vector<double>>& Y,
                       const std::vector<std::vector<double>>& Q, RunResult& res) const;
   std::unique_ptr<CvodeIntegrator> make_integrator(const Eigen::VectorXd& y0) const;

@@ -63,17 +63,20 @@ struct StabilityAnalysis {
 /// The energy shares of a mode.
 ClassifiedMode classify(const Model& m, const ComplexMode& mode);
 
+/// Each takes the scenario's inputs (io/simulation_inputs.hpp): its contact pairs and tables.
+///
 /// The modes of `scenario` at its own speed (the track ignored: straight and smooth).
 /// @throws InputError (key `model`) unless the scenario is full3d, (key `lock`) if it leaves no
 ///         wheelset's lateral or yaw coordinate free: nothing there can hunt.
-StabilityPoint stability_point(const Scenario& scenario);
+StabilityPoint stability_point(const Scenario& scenario, const SimulationInputs& inputs);
 
 /// The analysis at `speeds` (m/s, increasing), each from the same static equilibrium (it does not
 /// depend on the speed) and contact tables. @throws InputError as stability_point; RunStopped (at
 /// no time: t is NaN) when `control.stop` is set, polled between the speeds' eigenvalue problems.
 inline constexpr double kStabilitySpeedTolerance = 0.1 / 3.6;  ///< m/s
-StabilityAnalysis analyse_stability(const Scenario& scenario, const std::vector<double>& speeds,
-                                    double speed_tolerance = kStabilitySpeedTolerance, const RunControl& control = {});
+StabilityAnalysis analyse_stability(const Scenario& scenario, const SimulationInputs& inputs,
+                                    const std::vector<double>& speeds, double speed_tolerance = kStabilitySpeedTolerance,
+                                    const RunControl& control = {});
 
 /// The nonlinear critical speed by simulation: the lowest speed at which a limit cycle lives. At a
 /// trial speed the vehicle runs from its static equilibrium on straight smooth track with every
@@ -95,12 +98,13 @@ struct NonlinearCritical {
   int trials = 0;
 };
 /// @throws RunStopped (t NaN) when `control.stop` is set, polled at every step of the trials.
-NonlinearCritical nonlinear_critical_speed(const Scenario& scenario, double low, double high,
-                                           const NonlinearTrials& trials = {}, const RunControl& control = {});
+NonlinearCritical nonlinear_critical_speed(const Scenario& scenario, const SimulationInputs& inputs, double low,
+                                           double high, const NonlinearTrials& trials = {},
+                                           const RunControl& control = {});
 
 /// The leading wheelset's lateral amplitude (m) over the last second of the run above at the
 /// scenario's speed.
-double limit_cycle_amplitude(const Scenario& scenario, double disturbance, double seconds,
-                             const RunControl& control = {});
+double limit_cycle_amplitude(const Scenario& scenario, const SimulationInputs& inputs, double disturbance,
+                             double seconds, const RunControl& control = {});
 
 }  // namespace hstdyn

@@ -26,7 +26,6 @@
 /// PSD left = right lateral = y_a.
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -40,7 +39,7 @@ struct Irregularity {
   Profile left_vertical, right_vertical, left_lateral, right_lateral;
 };
 
-/// Bounds of a measured profile (read_measured_csv) that keep its spline finite and its distances
+/// Bounds of a measured profile (io/measured_track.hpp) that keep its spline finite and its distances
 /// resolved (the knots hold second differences over spacing², and a double resolves 10 000 km to
 /// 2 nm), far beyond any track: irregularities are millimetres, recordings are spaced by centimetres,
 /// lines are shorter.
@@ -74,16 +73,7 @@ Irregularity generate(const Spectrum& spectrum, double lambda_min, double lambda
 /// at its samples (then re-splined). length ≤ 0 means a step at s_start.
 void apply_runin_taper(Irregularity& irregularity, double s_start, double length);
 
-/// Reads a measured profile. CSV, header `distance_m,left_vertical_m,right_vertical_m` optionally
-/// followed by `,left_lateral_m,right_lateral_m` (lateral zero when absent); distances in m,
-/// strictly increasing and uniformly spaced (each step equal to the mean step within 1e-9 relative),
-/// within ±1e7 m and spaced by at least 1e-6 m; irregularities within ±1 m; at least 2 rows. Blank
-/// lines are ignored. Throws hstdyn::InputError naming the file and line for an unreadable or
-/// over-64-MiB file, a wrong header, a wrong column count, a number that does not parse, is not
-/// finite or is out of those bounds, or a bad distance.
-Irregularity read_measured_csv(const std::filesystem::path& file);
-
-/// Header of the five-column profile CSV that to_csv writes and read_measured_csv reads.
+/// Header of the five-column profile CSV that to_csv writes and the measured-profile reader reads.
 inline constexpr std::string_view csv_header =
     "distance_m,left_vertical_m,right_vertical_m,left_lateral_m,right_lateral_m";
 

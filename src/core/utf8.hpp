@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace hstdyn::io_detail {
+namespace hstdyn::text {
 
 /// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (overlong forms,
 /// surrogates and code points above U+10FFFF included), or npos when `s` is valid.
@@ -15,4 +15,4 @@ std::size_t first_invalid_utf8(std::string_view s);
 /// `s` with every byte outside printable ASCII written as \xHH, for messages.
 std::string escape_bytes(std::string_view s);
 
-}  // namespace hstdyn::io_detail
+}  // namespace hstdyn::text

@@ -1,4 +1,4 @@
-#include "io/utf8.hpp"
+#include "core/utf8.hpp"
 
 #include "hstdyn/core/input_error.hpp"
 
@@ -63,7 +63,7 @@ std::string shown(std::string_view value, std::size_t max_chars) {
   return out;
 }
 
-namespace io_detail {
+namespace text {
 
 std::size_t first_invalid_utf8(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {
@@ -86,6 +86,6 @@ std::string escape_bytes(std::string_view s) {
   return out;
 }
 
-}  // namespace io_detail
+}  // namespace text
 
 }  // namespace hstdyn
