@@ -30,14 +30,17 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of a sweep run's identity
 find_package(Threads REQUIRED)
 
-add_subdirectory(src)
-
 if(HSTDYN_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
   # The serial library: Debian also ships an MPI one that the data-set export does not need.
   set(HDF5_PREFER_PARALLEL FALSE)
   enable_language(C)  # FindHDF5 checks its C library with a C compiler
   find_package(HDF5 1.10 REQUIRED COMPONENTS C)
+endif()
+
+add_subdirectory(src)
+
+if(HSTDYN_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 

@@ -1,11 +1,8 @@
-add_executable(hstdyn_cli hstdyn.cpp comfort_command.cpp contact_command.cpp durable_write.cpp output_dir.cpp output_file.cpp output_lock.cpp
-                          output_marker.cpp output_path.cpp safe_remove.cpp stop_signals.cpp sweep_command.cpp
-                          sweep_dir.cpp sweep_export.cpp sweep_plan.cpp sweep_runner.cpp sweep_schema.cpp usable_cpus.cpp)
+add_executable(hstdyn_cli hstdyn.cpp comfort_command.cpp contact_command.cpp sweep_command.cpp)
 set_target_properties(hstdyn_cli PROPERTIES OUTPUT_NAME hstdyn)
 hstdyn_set_options(hstdyn_cli)
 hstdyn_precompile(hstdyn_cli command)
-target_link_libraries(hstdyn_cli PRIVATE hstdyn::hstdyn CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-                      hdf5::hdf5)
+target_link_libraries(hstdyn_cli PRIVATE hstdyn_sweep CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(hstdyn_cli PRIVATE HSTDYN_VERSION="${PROJECT_VERSION}")
 
 # `hstdyn contact` draws its plots with scripts/plot_contact.py when a Python 3 with numpy and

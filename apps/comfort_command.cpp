@@ -10,11 +10,14 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/timeseries_file.hpp"
 #include "hstdyn/sim/channels.hpp"
-#include "output_file.hpp"
-#include "output_path.hpp"
-#include "stop_signals.hpp"
+#include "hstdyn/sweep/output_file.hpp"
+#include "hstdyn/sweep/output_path.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
 
 namespace hstdyn::cli {
+
+// The command is written on the sweep layer's output safety and sweeps.
+using namespace hstdyn::sweep;
 
 namespace {
 

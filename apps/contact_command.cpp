@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/contact/equivalent_conicity.hpp"
 #include "hstdyn/contact/fastsim.hpp"
 #include "hstdyn/contact/wheelset_geometry.hpp"
@@ -19,12 +19,15 @@
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/util/shortest_number.hpp"
-#include "output_dir.hpp"
-#include "stop_signals.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
 
 extern char** environ;
 
 namespace hstdyn::cli {
+
+// The command is written on the sweep layer's output safety and sweeps.
+using namespace hstdyn::sweep;
 
 namespace {
 

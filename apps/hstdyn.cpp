@@ -27,14 +27,14 @@
 #include "comfort_command.hpp"
 #include "contact_command.hpp"
 #include "hstdyn/sim/stability.hpp"
-#include "durable_write.hpp"
-#include "output_dir.hpp"
-#include "output_file.hpp"
-#include "output_path.hpp"
-#include "stop_signals.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
+#include "hstdyn/sweep/output_file.hpp"
+#include "hstdyn/sweep/output_path.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
 #include "sweep_command.hpp"
-#include "sweep_export.hpp"
-#include "usable_cpus.hpp"
+#include "hstdyn/sweep/sweep_export.hpp"
+#include "hstdyn/sweep/usable_cpus.hpp"
 
 namespace fs = std::filesystem;
 using namespace hstdyn;
@@ -66,14 +66,14 @@ bool spectrum_header(std::string_view line) {
 
 int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets, const std::string& out_arg,
             bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, cli::OutputKind::directory);
+  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::directory);
   const Scenario sc = load_scenario(scenario_file, sets);
   const bool npy = sc.output.format == TimeseriesFormat::npy;
   const std::string series = npy ? "timeseries.npy" : "timeseries.csv";
   // Claimed and checked before any work; bad settings found by the engine leave nothing behind.
-  cli::OutputDir dir(out, force, "run", {series, "summary.json", "scenario.yaml"});
+  sweep::OutputDir dir(out, force, "run", {series, "summary.json", "scenario.yaml"});
   Simulation sim = make_simulation(sc);
-  cli::throw_if_stopped();
+  sweep::throw_if_stopped();
   const fs::path staging = dir.begin();
   std::unique_ptr<SampleSink> file;
   if (npy)
@@ -81,18 +81,18 @@ int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets,
   else
     // A second CPU formats the CSV while this one integrates.
     file = std::make_unique<CsvSink>(staging / series,
-                                     cli::usable_cpus() >= 2 ? CsvWriter::thread : CsvWriter::caller);
+                                     sweep::usable_cpus() >= 2 ? CsvWriter::thread : CsvWriter::caller);
   StatsSink stats;
   TeeSink tee(*file, stats);
   const bool tty = ::isatty(STDERR_FILENO);
   RunControl control;
-  control.stop = &cli::stop_signal();
+  control.stop = &sweep::stop_signal();
   if (tty) control.progress = [](double f) { std::fprintf(stderr, "\rhstdyn: %5.1f %%", 100 * f); };
   const RunResult r = sim.run(tee, control);
   if (tty) std::fprintf(stderr, "\r               \r");
-  cli::write_synced(staging / "summary.json", run_summary_json(sim, r, stats.stats()));
-  cli::write_synced(staging / "scenario.yaml", dump_scenario_yaml(sc));
-  cli::throw_if_stopped();
+  sweep::write_synced(staging / "summary.json", run_summary_json(sim, r, stats.stats()));
+  sweep::write_synced(staging / "scenario.yaml", dump_scenario_yaml(sc));
+  sweep::throw_if_stopped();
   dir.publish();
 
   std::printf("hstdyn: wrote %s/{%s,summary.json,scenario.yaml}\n", out.target.c_str(), series.c_str());
@@ -172,20 +172,20 @@ int cmd_stability(const fs::path& scenario_file, const std::vector<std::string>&
   const std::vector<double> v = parse_speeds(speeds);
   Scenario sc = load_scenario(scenario_file, sets);
   RunControl control;
-  control.stop = &cli::stop_signal();
+  control.stop = &sweep::stop_signal();
   const SimulationInputs inputs = load_inputs(sc);
   const StabilityAnalysis a = analyse_stability(sc, inputs, v, kStabilitySpeedTolerance, control);
   std::optional<NonlinearCritical> nl;
   if (nonlinear) nl = nonlinear_critical_speed(sc, inputs, v.front(), a.critical_speed.value_or(v.back()), {}, control);
   const std::string text = stability_json(sc, a, nl ? &*nl : nullptr);
-  cli::throw_if_stopped();  // a stop that came after the last poll: nothing half-reported either
+  sweep::throw_if_stopped();  // a stop that came after the last poll: nothing half-reported either
   std::cout << text;
   return 0;
 }
 
 int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& sets, const std::string& out_arg,
               bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, cli::OutputKind::file);
+  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::file);
   Scenario sc = load_scenario(scenario_file, sets);
   if (!sc.track.enabled) {
     // At the line that disabled it, or at the file when a --set did.
@@ -193,13 +193,13 @@ int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& set
     const KeyOrigin at = it != sc.origins.end() ? it->second : KeyOrigin{sc.source, 0};
     throw InputError(at.file, at.line, "track.enabled", "the track is disabled: there is no profile to write");
   }
-  cli::OutputFile file(out, force, [](const fs::path& p) { return cli::first_line(p) == std::string(track::csv_header); },
+  sweep::OutputFile file(out, force, [](const fs::path& p) { return sweep::first_line(p) == std::string(track::csv_header); },
                        "a track profile written by hstdyn track");
   Simulation sim = make_simulation(sc);
   const auto [s0, s1] = sim.track_range();
   const track::Irregularity& irr = sim.track().irregularity();
   const std::string text = track::to_csv(irr, s0, s1, irr.left_vertical.spacing());
-  cli::throw_if_stopped();
+  sweep::throw_if_stopped();
   file.publish(text);
   std::printf("hstdyn: wrote %s (%.3f to %.3f m)\n", out.target.c_str(), s0, s1);
   return 0;
@@ -208,9 +208,9 @@ int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& set
 int cmd_spectrum(const fs::path& file, const std::string& channel, bool envelope,
                  const std::string& band, std::size_t nperseg, bool use_welch, double segment_s,
                  const std::string& out_arg, bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, cli::OutputKind::file);
-  cli::OutputFile out_file(out, force, [](const fs::path& p) {
-    const auto line = cli::first_line(p);
+  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::file);
+  sweep::OutputFile out_file(out, force, [](const fs::path& p) {
+    const auto line = sweep::first_line(p);
     return line && spectrum_header(*line);
   }, "a spectrum written by hstdyn spectrum");
   const TimeSeries ts = read_timeseries(file, channel);
@@ -253,7 +253,7 @@ int cmd_spectrum(const fs::path& file, const std::string& channel, bool envelope
     append_shortest(text, s.value[i]);
     text += '\n';
   }
-  cli::throw_if_stopped();
+  sweep::throw_if_stopped();
   out_file.publish(text);
   std::printf("hstdyn: wrote %s (%zu lines)\n", out.target.c_str(), s.frequency.size());
   return 0;
@@ -262,7 +262,7 @@ int cmd_spectrum(const fs::path& file, const std::string& channel, bool envelope
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::install_stop_handlers();
+  sweep::install_stop_handlers();
   CLI::App app{"hstdyn: dynamics of a high-speed train with a local fault in an axle bearing"};
   app.require_subcommand(1);
   fs::path scenario, series;
@@ -339,7 +339,7 @@ int main(int argc, char** argv) {
   con->add_flag("--no-plots", no_plots, "write the data only, without the plots");
 
   cli::SweepOptions sw;
-  sw.jobs = cli::usable_cpus();
+  sw.jobs = sweep::usable_cpus();
   std::vector<std::string> shard_dirs;
   auto* sweep = app.add_subcommand("sweep", "run many runs of one scenario along axes of its keys (docs/sweeps.md)");
   sweep->add_option("sweep", sw.file, "sweep file (YAML)");
@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
   merge->add_option("shards", shard_dirs, "the shards' output directories")->required();
   merge->add_option("--out", out, "output directory")->required();
   merge->add_flag("--force", force, "replace an earlier output of hstdyn in --out");
-  cli::ExportOptions ex;
+  sweep::ExportOptions ex;
   auto* exp = sweep->add_subcommand("export", "write a finished sweep as an HDF5 data set of labelled windows");
   exp->add_option("dir", ex.dir, "the sweep's output directory")->required();
   exp->add_option("--out", ex.out, "output file (.h5)")->required();
@@ -386,8 +386,8 @@ int main(int argc, char** argv) {
       co.plots = !no_plots;
       return cli::cmd_contact(co);
     }
-    if (*merge) return cli::cmd_sweep_merge(shard_dirs, out, force);
-    if (*exp) return cli::cmd_sweep_export(ex);
+    if (*merge) return sweep::cmd_sweep_merge(shard_dirs, out, force);
+    if (*exp) return sweep::cmd_sweep_export(ex);
     if (*sweep) {
       if (sw.file.empty()) throw InputError({}, 0, "sweep", "expected a sweep file: hstdyn sweep SWEEP.yaml --out DIR");
       return cli::cmd_sweep(sw);

@@ -1,6 +1,6 @@
 #include "sweep_command.hpp"
 
-#include "output_lock.hpp"
+#include "hstdyn/sweep/output_lock.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -8,21 +8,24 @@
 #include <fstream>
 #include <sstream>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/sim/simulation.hpp"
-#include "output_dir.hpp"
-#include "output_marker.hpp"
-#include "output_path.hpp"
-#include "stop_signals.hpp"
-#include "sweep_dir.hpp"
-#include "sweep_plan.hpp"
-#include "sweep_runner.hpp"
-#include "sweep_schema.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
+#include "hstdyn/sweep/output_path.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
+#include "hstdyn/sweep/sweep_dir.hpp"
+#include "hstdyn/sweep/sweep_plan.hpp"
+#include "hstdyn/sweep/sweep_runner.hpp"
+#include "hstdyn/sweep/sweep_schema.hpp"
 
 namespace fs = std::filesystem;
 
 namespace hstdyn::cli {
+
+// The command is written on the sweep layer's output safety and sweeps.
+using namespace hstdyn::sweep;
 
 namespace {
 

@@ -1,10 +1,11 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS hstdyn EXPORT hstdynTargets
+# The engine and its files (hstdyn::hstdyn); the sweep layer is the command's until a package needs it.
+install(TARGETS hstdyn hstdyn_physics hstdyn_io EXPORT hstdynTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/hstdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/hstdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN sweep EXCLUDE)
 install(EXPORT hstdynTargets NAMESPACE hstdyn:: FILE hstdynTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hstdyn)
 configure_package_config_file(cmake/hstdynConfig.cmake.in

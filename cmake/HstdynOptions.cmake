@@ -30,7 +30,7 @@ endfunction()
 # consumer (tests/consumer) is built without, so a missing include still fails there.
 set(HSTDYN_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory> <optional>
                        <span> <sstream> <stdexcept> <string> <string_view> <vector> <Eigen/Core>)
-# `kind`: library, command or tests. The tests share one, made by a target of its own with their
+# `kind`: library (the engine's), library-layer (the others), command or tests. The tests share one, made by a target of its own with their
 # flags (hstdyn_test_pch, tests/CMakeLists.txt), so that building one test builds no other.
 function(hstdyn_precompile target kind)
   if(NOT HSTDYN_PCH)
@@ -42,6 +42,8 @@ function(hstdyn_precompile target kind)
     target_precompile_headers(${target} PRIVATE ${HSTDYN_PCH_HEADERS} <gtest/gtest.h>)
   elseif(kind STREQUAL "command")
     target_precompile_headers(${target} PRIVATE ${HSTDYN_PCH_HEADERS} <nlohmann/json.hpp>)
+  elseif(kind STREQUAL "library-layer")  # the library's layers above the engine share its headers
+    target_precompile_headers(${target} REUSE_FROM hstdyn_physics)
   else()
     target_precompile_headers(${target} PRIVATE ${HSTDYN_PCH_HEADERS})
   endif()

@@ -22,7 +22,7 @@
 #include "hstdyn/model/data.hpp"
 #include "hstdyn/model/dynamics.hpp"
 #include "hstdyn/sim/simulation.hpp"
-#include "hstdyn/sweep/sweep.hpp"
+#include "hstdyn/io/sweep.hpp"
 #include "hstdyn/track/track.hpp"
 #include "full3d_support.hpp"
 #include "test_support.hpp"

@@ -13,7 +13,7 @@
 #include "hstdyn/forces/element_laws.hpp"
 #include "hstdyn/model/model.hpp"
 #include "hstdyn/model/vehicle_keys.hpp"
-#include "hstdyn/sweep/sweep.hpp"
+#include "hstdyn/io/sweep.hpp"
 #include "yaml_values.hpp"
 
 namespace hstdyn::io_detail {

@@ -13,15 +13,20 @@
 #include "hstdyn/model/dynamics.hpp"
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/sim/modal.hpp"
+#include "hstdyn/solver/sundials_build.hpp"
 #include "hstdyn/track/layout.hpp"
 #include "io/scenario_json.hpp"
-#include "sundials_json.hpp"
 
 namespace hstdyn {
 
 namespace {
 
 using nlohmann::ordered_json;
+
+ordered_json sundials_json() {
+  const SundialsBuild b = sundials_build();
+  return {{"version", b.version}, {"build", b.build}};
+}
 
 }  // namespace
 
@@ -129,7 +134,7 @@ std::string run_summary_json(const Simulation& sim, const RunResult& r,
                  {"nonlinear_iterations", st.nonlin_iters},
                  {"convergence_failures", st.nonlin_conv_fails},
                  {"output_rhs_evals", r.samples}};
-  j["sundials"] = detail::sundials_json();
+  j["sundials"] = sundials_json();
   j["timing"] = {{"wall_s", r.wall_seconds},
                  {"simulated_s", r.t_end - r.t_start},
                  {"real_time_factor", r.real_time_factor},
@@ -207,7 +212,7 @@ std::string info_json(const Simulation& sim) {
                                  {"two_bsf", 2 * f.bsf},
                                  {"kinematic_contact_angle_deg",
                                   m.params.bearing.kinematic_contact_angle * 180 / 3.141592653589793}};
-  j["sundials"] = detail::sundials_json();
+  j["sundials"] = sundials_json();
   return j.dump(2) + "\n";
 }
 

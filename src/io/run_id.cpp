@@ -4,7 +4,7 @@
 #include <openssl/evp.h>
 
 #include "hstdyn/core/input_error.hpp"
-#include "hstdyn/sweep/sweep.hpp"
+#include "hstdyn/io/sweep.hpp"
 #include "io/input_file.hpp"
 #include "io/scenario_json.hpp"
 

@@ -12,7 +12,7 @@ namespace hstdyn::io_detail {
 /// scalars as strings.
 nlohmann::ordered_json scenario_json(const Scenario& scenario);
 
-/// canonical_json and run_id (hstdyn/sweep/sweep.hpp) from the scenario's scenario_json, which a
+/// canonical_json and run_id (hstdyn/io/sweep.hpp) from the scenario's scenario_json, which a
 /// sweep has made already for the run's parameters.
 std::string canonical_json(const Scenario& scenario, const nlohmann::ordered_json& resolved);
 std::string run_id(const Scenario& scenario, const nlohmann::ordered_json& resolved);

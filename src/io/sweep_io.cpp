@@ -11,7 +11,7 @@
 #include "hstdyn/bearing/kinematics.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/sim/simulation.hpp"
-#include "hstdyn/sweep/sweep.hpp"
+#include "hstdyn/io/sweep.hpp"
 #include "hstdyn/util/splitmix64.hpp"
 #include "io/input_file.hpp"
 #include "io/scenario_build.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 enum class OutputKind { directory, file };
 
@@ -26,4 +26,4 @@ struct OutputPath {
 /// kind (a file where a directory goes, a directory or a device where a file goes).
 OutputPath resolve_output_path(const std::string& raw, OutputKind kind, const std::string& option = "--out");
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "output_lock.hpp"
+#include "hstdyn/sweep/output_lock.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -11,9 +11,9 @@
 #include <unistd.h>
 
 #include "hstdyn/core/input_error.hpp"
-#include "safe_remove.hpp"
+#include "hstdyn/sweep/safe_remove.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 OutputLock::OutputLock(const OutputPath& out) : path_(out.beside("lock")) {
   const auto refuse = [&](const std::string& what) {
@@ -58,4 +58,4 @@ OutputLock::~OutputLock() {
   ::close(fd_);
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

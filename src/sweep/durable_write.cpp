@@ -1,4 +1,4 @@
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 
 #include <cerrno>
 #include <fstream>
@@ -11,7 +11,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -103,4 +103,4 @@ void sync_directory(const std::filesystem::path& dir) {
   if (rc != 0 && e != EINVAL && e != EROFS) fail("cannot sync", dir, e);
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "output_lock.hpp"
-#include "output_marker.hpp"
-#include "output_path.hpp"
+#include "hstdyn/sweep/output_lock.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 class OutputDir {
  public:
@@ -55,4 +55,4 @@ class OutputDir {
 int publish_directory(const std::filesystem::path& staging, const OutputPath& out, const std::optional<Marker>& old,
                       bool empty);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -9,10 +9,10 @@
 #include <string>
 #include <string_view>
 
-#include "output_lock.hpp"
-#include "output_path.hpp"
+#include "hstdyn/sweep/output_lock.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 /// The first 4 KiB of a regular file (all of a shorter one); none if it cannot be read as one.
 std::optional<std::string> file_head(const std::filesystem::path& file);
@@ -48,4 +48,4 @@ class OutputFile {
   bool published_ = false;
 };
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "sundials_json.hpp"
+#include "hstdyn/solver/sundials_build.hpp"
 
 #include <string_view>
 
@@ -12,10 +12,8 @@
 static_assert(std::string_view(HSTDYN_SUNDIALS_VERSION) == SUNDIALS_VERSION,
               "the SUNDIALS headers are not those of the package CMake found");
 
-namespace hstdyn::detail {
+namespace hstdyn {
 
-nlohmann::ordered_json sundials_json() {
-  return {{"version", HSTDYN_SUNDIALS_VERSION}, {"build", HSTDYN_SUNDIALS_BUILD}};
-}
+SundialsBuild sundials_build() { return {HSTDYN_SUNDIALS_VERSION, HSTDYN_SUNDIALS_BUILD}; }
 
-}  // namespace hstdyn::detail
+}  // namespace hstdyn

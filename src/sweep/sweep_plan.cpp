@@ -1,4 +1,4 @@
-#include "sweep_plan.hpp"
+#include "hstdyn/sweep/sweep_plan.hpp"
 
 #include <charconv>
 #include <sstream>
@@ -8,7 +8,7 @@
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -157,4 +157,4 @@ std::string summary_csv(const ordered_json& settings, const std::vector<std::str
   return text;
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "output_marker.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,12 +9,12 @@
 #include <sstream>
 #include <string_view>
 
-#include "durable_write.hpp"
-#include "safe_remove.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
+#include "hstdyn/sweep/safe_remove.hpp"
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -309,4 +309,4 @@ std::vector<std::string> remove_listed(const fs::path& dir, const Marker& m) {
   return left;
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "sweep_export.hpp"
+#include "hstdyn/sweep/sweep_export.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,20 +12,20 @@
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/timeseries_file.hpp"
-#include "output_file.hpp"
-#include "output_marker.hpp"
-#include "output_path.hpp"
-#include "stop_signals.hpp"
-#include "sweep_plan.hpp"
-#include "sweep_schema.hpp"
+#include "hstdyn/sweep/output_file.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
+#include "hstdyn/sweep/output_path.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
+#include "hstdyn/sweep/sweep_plan.hpp"
+#include "hstdyn/sweep/sweep_schema.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -399,4 +399,4 @@ int cmd_sweep_export(const ExportOptions& o) {
   return 0;
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -5,7 +5,7 @@
 
 #include <atomic>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 void install_stop_handlers();
 
@@ -15,4 +15,4 @@ const std::atomic<int>& stop_signal();
 /// Throws hstdyn::RunStopped if a stop signal has arrived.
 void throw_if_stopped();
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "sweep_runner.hpp"
+#include "hstdyn/sweep/sweep_runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/analysis/signal_features.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/io/report.hpp"
@@ -26,14 +26,14 @@
 #include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/sim/simulation.hpp"
-#include "output_dir.hpp"
-#include "stop_signals.hpp"
-#include "sweep_plan.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
+#include "hstdyn/sweep/sweep_plan.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -280,4 +280,4 @@ std::size_t run_sweep(const Sweep& sweep, const std::vector<std::size_t>& todo, 
   return failed.load();
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "output_file.hpp"
+#include "hstdyn/sweep/output_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -11,13 +11,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/core/input_error.hpp"
-#include "safe_remove.hpp"
+#include "hstdyn/sweep/safe_remove.hpp"
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 std::optional<std::string> file_head(const fs::path& file) {
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOFOLLOW);
@@ -97,4 +97,4 @@ void OutputFile::publish(std::string_view content) {
   publish_staged();
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 /// Creates (or truncates) `file`, writes `content`, flushes it to the disk and closes it; throws
 /// std::runtime_error naming the file.
@@ -25,4 +25,4 @@ std::string read_bytes(const std::filesystem::path& file);
 /// Flushes a directory's entries (a rename or creation inside it) to the disk.
 void sync_directory(const std::filesystem::path& dir);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

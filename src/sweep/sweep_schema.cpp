@@ -1,4 +1,4 @@
-#include "sweep_schema.hpp"
+#include "hstdyn/sweep/sweep_schema.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -8,13 +8,13 @@
 #include <unordered_set>
 
 #include "hstdyn/core/input_error.hpp"
-#include "output_marker.hpp"
-#include "stop_signals.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -319,4 +319,4 @@ RunSummary checked_run_summary(const fs::path& file, const std::vector<std::stri
   return s;
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hstdyn/sweep/sweep.hpp"
+#include "hstdyn/io/sweep.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 /// A shard: the runs whose index is `index` modulo `count` (Slurm's array task and task count).
 struct Shard {
@@ -44,4 +44,4 @@ std::vector<std::pair<std::size_t, std::string>> plan_runs(const std::string& pl
 std::string manifest_text(const std::vector<std::string>& records);
 std::string summary_csv(const nlohmann::ordered_json& settings, const std::vector<std::string>& records);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

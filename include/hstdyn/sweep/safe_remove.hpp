@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 class SafeDir {
  public:
@@ -59,4 +59,4 @@ inline constexpr const char* kLinkNote = " (a symbolic link: hstdyn never clears
 /// hstdyn leaves is, for messages.
 std::string entry_note(const struct stat& st);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

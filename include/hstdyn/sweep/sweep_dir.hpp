@@ -20,10 +20,10 @@
 #include <utility>
 #include <vector>
 
-#include "output_lock.hpp"
-#include "output_path.hpp"
+#include "hstdyn/sweep/output_lock.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 class SweepDir {
  public:
@@ -59,4 +59,4 @@ class SweepDir {
 /// if a write fails, removes the hidden files and throws.
 void publish_in(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string_view>>& files);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

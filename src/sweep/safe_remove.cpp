@@ -1,4 +1,4 @@
-#include "safe_remove.hpp"
+#include "hstdyn/sweep/safe_remove.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,7 +9,7 @@
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -157,4 +157,4 @@ std::string entry_note(const struct stat& st) {
   return " (not a regular file)";
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
-#include "output_path.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 class OutputLock {
  public:
@@ -24,4 +24,4 @@ class OutputLock {
   int fd_ = -1;
 };
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

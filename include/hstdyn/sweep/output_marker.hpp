@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 inline constexpr const char* kMarkerName = ".hstdyn-output";
 inline constexpr const char* kMarkerPartial = ".hstdyn-output.partial";  // a marker being replaced
@@ -64,4 +64,4 @@ std::vector<std::string> remove_listed(const std::filesystem::path& dir, const M
 /// Returns why it was left ("is not a directory ...", "holds ..."); none when `dir` is gone.
 std::optional<std::string> clear_staging(const std::filesystem::path& dir, const Marker& planned);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

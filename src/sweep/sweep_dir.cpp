@@ -1,4 +1,4 @@
-#include "sweep_dir.hpp"
+#include "hstdyn/sweep/sweep_dir.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -8,15 +8,15 @@
 
 #include <fcntl.h>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/core/input_error.hpp"
-#include "output_dir.hpp"
-#include "output_marker.hpp"
-#include "safe_remove.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
+#include "hstdyn/sweep/output_marker.hpp"
+#include "hstdyn/sweep/safe_remove.hpp"
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -160,4 +160,4 @@ void SweepDir::finish(const std::string& manifest, const std::string& summary_cs
   sync_directory(out_.parent);
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

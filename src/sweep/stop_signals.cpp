@@ -1,11 +1,11 @@
-#include "stop_signals.hpp"
+#include "hstdyn/sweep/stop_signals.hpp"
 
 #include <cmath>
 #include <csignal>
 
 #include "hstdyn/sim/simulation.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -33,4 +33,4 @@ void throw_if_stopped() {
   if (const int sig = g_signal.load()) throw RunStopped(std::nan(""), sig);
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

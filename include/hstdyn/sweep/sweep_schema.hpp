@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 /// A run as the plan lists it.
 struct PlannedRun {
@@ -49,4 +49,4 @@ struct RunSummary {
 RunSummary checked_run_summary(const std::filesystem::path& file, const std::vector<std::string>& channels,
                                const std::string& channel_option);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -1,4 +1,4 @@
-#include "output_dir.hpp"
+#include "hstdyn/sweep/output_dir.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,12 +7,12 @@
 
 #include <fcntl.h>
 
-#include "durable_write.hpp"
+#include "hstdyn/sweep/durable_write.hpp"
 #include "hstdyn/core/input_error.hpp"
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -148,4 +148,4 @@ void OutputDir::publish() {
   throw InputError({}, 0, out_.option, "'" + out_.target.string() + "' keeps changing during the run; nothing was written");
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

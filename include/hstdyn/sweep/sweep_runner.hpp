@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "hstdyn/sweep/sweep.hpp"
-#include "output_path.hpp"
+#include "hstdyn/io/sweep.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 struct SweepProgress {
   std::size_t done = 0, failed = 0, total = 0;
@@ -49,4 +49,4 @@ std::size_t run_sweep(const Sweep& sweep, const std::vector<std::size_t>& todo, 
 /// The output path of run `id` in runs_dir: its directory, claimed and published as a run's.
 OutputPath run_path(const std::filesystem::path& runs_dir, const std::string& id);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

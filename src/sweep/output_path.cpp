@@ -1,4 +1,4 @@
-#include "output_path.hpp"
+#include "hstdyn/sweep/output_path.hpp"
 
 #include <cerrno>
 #include <climits>
@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 namespace {
 
@@ -115,4 +115,4 @@ OutputPath resolve_output_path(const std::string& raw, OutputKind kind, const st
   return out;
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 struct ExportOptions {
   std::string dir, out;
@@ -14,4 +14,4 @@ struct ExportOptions {
 
 int cmd_sweep_export(const ExportOptions& options);
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep

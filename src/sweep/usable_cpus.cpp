@@ -1,11 +1,11 @@
-#include "usable_cpus.hpp"
+#include "hstdyn/sweep/usable_cpus.hpp"
 
 #include <sched.h>
 
 #include <algorithm>
 #include <thread>
 
-namespace hstdyn::cli {
+namespace hstdyn::sweep {
 
 int usable_cpus() {
   cpu_set_t set;
@@ -14,4 +14,4 @@ int usable_cpus() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-}  // namespace hstdyn::cli
+}  // namespace hstdyn::sweep
