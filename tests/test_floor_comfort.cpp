@@ -89,7 +89,7 @@ TEST(FloorComfort, TheRunReportsItsFloorChannels) {
     }
     cs.sample_rate = sc.output.sample_rate;
     cs.spectral_form = false;  // the summary's report: the standards' forms only
-    EXPECT_EQ(res.comfort[2].report, comfort_report_json(cs)) << (full ? "full3d" : "vertical2d");
+    EXPECT_EQ(comfort_report_json(res.comfort[2].report), comfort_report_json(cs)) << (full ? "full3d" : "vertical2d");
     if (!full) {
       for (const Channel& c : all_channels(sim.model())) EXPECT_EQ(c.name.find("floor_bogie2_ay"), c.name.npos) << c.name;
     }

@@ -14,6 +14,7 @@
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/sim/modal.hpp"
 #include "hstdyn/track/layout.hpp"
+#include "io/comfort_json.hpp"
 #include "io/scenario_json.hpp"
 #include "sundials_json.hpp"
 
@@ -113,7 +114,7 @@ std::string run_summary_json(const Simulation& sim, const RunResult& r,
       for (const auto& p : r.comfort)
         points.push_back({{"point", p.point},
                           {"position_m", {p.r.x(), p.r.y(), p.r.z()}},
-                          {"report", ordered_json::parse(p.report)}});
+                          {"report", io_detail::comfort_json(p.report)}});
       cf["points"] = points;
     }
     j["comfort"] = cf;

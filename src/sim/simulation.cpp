@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hstdyn/analysis/comfort.hpp"
+#include "hstdyn/analysis/comfort_report.hpp"
 #include "hstdyn/bearing/bearing_model.hpp"
 #include "hstdyn/bearing/registry.hpp"
 #include "hstdyn/forces/force_element.hpp"
@@ -14,7 +15,6 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/model/data.hpp"
 #include "hstdyn/model/dynamics.hpp"
-#include "hstdyn/io/comfort_report.hpp"
 #include "hstdyn/io/npy.hpp"
 #include "hstdyn/track/spectrum.hpp"
 
@@ -394,7 +394,7 @@ RunResult Simulation::run(SampleSink& sink, const RunControl& control) const {
   if (comfort) {
     for (std::size_t p = 0; p < floor_a.size(); ++p) {
       const auto& fp = m.floor_points[p];
-      ComfortSeries cs;
+      analysis::ComfortSeries cs;
       const auto& rec = floor_a[p];
       cs.ax = rec[0];
       cs.ay = rec[1];
@@ -404,7 +404,7 @@ RunResult Simulation::run(SampleSink& sink, const RunControl& control) const {
       cs.longitudinal = cs.ax.empty() ? "" : floor_channel(fp.name, kX);
       cs.sample_rate = rate;
       cs.spectral_form = false;
-      res.comfort.push_back({fp.name, fp.r, comfort_report_json(cs)});
+      res.comfort.push_back({fp.name, fp.r, analysis::comfort_report(cs)});
     }
   } else if (!scenario_.comfort.in_summary) {
     res.comfort_note = "comfort.in_summary is false";

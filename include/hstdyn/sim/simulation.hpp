@@ -10,6 +10,7 @@
 /// is not written. With L = 0 there is no taper: the run starts at t = 0 in the static equilibrium on
 /// the irregular track itself.
 
+#include "hstdyn/analysis/comfort_report.hpp"
 #include "hstdyn/analysis/instability.hpp"
 #include "hstdyn/analysis/running_safety.hpp"
 #include <array>
@@ -79,12 +80,12 @@ struct RunResult {
   long samples_outside_tables = 0;  ///< samples at which some wheel's contact lay beyond the tables
   double flange_angle = 0;       ///< that angle, rad
   /// Ride comfort at each of the car body's floor points (Model::floor_points): the report of
-  /// io/comfort_report.hpp as JSON text; empty, with `comfort_note` saying why, for a record shorter
-  /// than one 5 s window or sampled at 80 Hz or less.
+  /// analysis/comfort_report.hpp, without the spectral form; empty, with `comfort_note` saying why,
+  /// for a record shorter than one 5 s window or sampled at 80 Hz or less.
   struct FloorComfort {
     std::string point;
     Vec3 r;             ///< from the car body's centre of mass, m
-    std::string report;
+    analysis::ComfortReport report;
   };
   std::vector<FloorComfort> comfort;
   std::string comfort_note;
