@@ -15,6 +15,7 @@
 #include "hstdyn/sim/modal.hpp"
 #include "hstdyn/solver/sundials_build.hpp"
 #include "hstdyn/track/layout.hpp"
+#include "io/comfort_json.hpp"
 #include "io/scenario_json.hpp"
 
 namespace hstdyn {
@@ -118,7 +119,7 @@ std::string run_summary_json(const Simulation& sim, const RunResult& r,
       for (const auto& p : r.comfort)
         points.push_back({{"point", p.point},
                           {"position_m", {p.r.x(), p.r.y(), p.r.z()}},
-                          {"report", ordered_json::parse(p.report)}});
+                          {"report", io_detail::comfort_json(p.report)}});
       cf["points"] = points;
     }
     j["comfort"] = cf;
