@@ -66,7 +66,7 @@ bool spectrum_header(std::string_view line) {
 
 int cmd_run(const fs::path& scenario_file, const std::vector<std::string>& sets, const std::string& out_arg,
             bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::directory);
+  const sweep::OutputPath out = sweep::resolve_output_path(out_arg, sweep::OutputKind::directory);
   const Scenario sc = load_scenario(scenario_file, sets);
   const bool npy = sc.output.format == TimeseriesFormat::npy;
   const std::string series = npy ? "timeseries.npy" : "timeseries.csv";
@@ -185,7 +185,7 @@ int cmd_stability(const fs::path& scenario_file, const std::vector<std::string>&
 
 int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& sets, const std::string& out_arg,
               bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::file);
+  const sweep::OutputPath out = sweep::resolve_output_path(out_arg, sweep::OutputKind::file);
   Scenario sc = load_scenario(scenario_file, sets);
   if (!sc.track.enabled) {
     // At the line that disabled it, or at the file when a --set did.
@@ -208,7 +208,7 @@ int cmd_track(const fs::path& scenario_file, const std::vector<std::string>& set
 int cmd_spectrum(const fs::path& file, const std::string& channel, bool envelope,
                  const std::string& band, std::size_t nperseg, bool use_welch, double segment_s,
                  const std::string& out_arg, bool force) {
-  const cli::OutputPath out = cli::resolve_output_path(out_arg, sweep::OutputKind::file);
+  const sweep::OutputPath out = sweep::resolve_output_path(out_arg, sweep::OutputKind::file);
   sweep::OutputFile out_file(out, force, [](const fs::path& p) {
     const auto line = sweep::first_line(p);
     return line && spectrum_header(*line);
@@ -386,7 +386,7 @@ int main(int argc, char** argv) {
       co.plots = !no_plots;
       return cli::cmd_contact(co);
     }
-    if (*merge) return sweep::cmd_sweep_merge(shard_dirs, out, force);
+    if (*merge) return cli::cmd_sweep_merge(shard_dirs, out, force);
     if (*exp) return sweep::cmd_sweep_export(ex);
     if (*sweep) {
       if (sw.file.empty()) throw InputError({}, 0, "sweep", "expected a sweep file: hstdyn sweep SWEEP.yaml --out DIR");

@@ -60,6 +60,11 @@ if(TARGET hstdyn_cli)
                    $<TARGET_FILE:SUNDIALS::cvode_shared>)
 endif()
 
+# The library's layers (docs/architecture.md): no file includes a header of a layer above its own.
+if(HSTDYN_PYTHON)
+  add_test(NAME layers COMMAND ${HSTDYN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reference/CMakeLists.txt)
   add_subdirectory(reference)
 endif()

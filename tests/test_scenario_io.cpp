@@ -972,3 +972,25 @@ TEST(ScenarioKeys, EveryKeySetAloneShowsInTheScenarioAndTheDump) {
     expect_same(s, back);
   }
 }
+
+// The caches of tracks and contact tables key on their sections' dumps: every key of a section
+// changes its section's dump, and no other section's.
+TEST(ScenarioKeys, EveryKeyChangesItsSectionsDumpAlone) {
+  const Scenario base = load_scenario(kDefault);
+  for (const KeyCase& c : key_cases()) {
+    const auto dot = c.key.find('.');
+    if (dot == std::string::npos || c.key.compare(0, dot, "vehicle") == 0 || !c.with.empty()) continue;
+    SCOPED_TRACE(c.key + "=" + c.value);
+    const Scenario s = load_scenario(kDefault, {c.key + "=" + c.value});
+    const std::string section = c.key.substr(0, dot);
+    const std::string dump = dump_section_yaml(s, section);
+    EXPECT_NE(dump, dump_section_yaml(base, section));
+    EXPECT_NE(dump.find(c.key + ": "), std::string::npos) << dump;
+    for (const std::string_view other : {"track", "curve", "contact", "bearing", "fault", "output"}) {
+      if (other == section) continue;
+      EXPECT_EQ(dump_section_yaml(s, other), dump_section_yaml(base, other)) << other;
+    }
+  }
+  EXPECT_THROW(dump_section_yaml(base, "vehicle"), std::invalid_argument);
+  EXPECT_THROW(dump_section_yaml(base, "nosuchsection"), std::invalid_argument);
+}

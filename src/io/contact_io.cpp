@@ -11,7 +11,6 @@
 #include "hstdyn/util/shortest_number.hpp"
 #include "io/csv_reader.hpp"
 #include "io/input_file.hpp"
-#include "io/scenario_json.hpp"
 #include "yaml_tree.hpp"
 #include "yaml_values.hpp"
 
@@ -192,11 +191,11 @@ contact::ContactMaterial contact_material(const ContactSettings& c) { return {c.
 
 namespace {
 
-// What a scenario's contact tables depend on: its `contact` section (as its canonical JSON, so that
-// a key added there is part of it), the nominal radius and the folder of the built-in profiles
-// (beside the vehicle file), both from the vehicle, and the given profile files' bytes.
+// What a scenario's contact tables depend on: its `contact` section (as the resolved dump writes it,
+// so that a key added there is part of it), the nominal radius and the folder of the built-in
+// profiles (beside the vehicle file), both from the vehicle, and the given profile files' bytes.
 std::string setup_key(const Scenario& s) {
-  std::string k = io_detail::scenario_json(s).at("contact").dump();
+  std::string k = dump_section_yaml(s, "contact");
   k += "\n" + shortest(s.vehicle.wheel_radius) + "\n" + s.vehicle_file.parent_path().string() + "\n";
   for (const auto& f : {s.contact.wheel_file, s.contact.rail_file}) {
     if (f.empty()) continue;

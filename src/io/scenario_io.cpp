@@ -739,4 +739,16 @@ std::string dump_scenario_yaml(const Scenario& s) {
   return o.str();
 }
 
+std::string dump_section_yaml(const Scenario& s, std::string_view section) {
+  if (section == "vehicle") throw std::invalid_argument("dump_section_yaml: the vehicle has no section dump");
+  std::string out;
+  for (const ScenarioKey& k : scenario_keys()) {
+    const std::string_view key = k.key;
+    if (key.substr(0, key.find('.')) != section) continue;
+    out.append(key).append(": ").append(k.write(s)).append("\n");
+  }
+  if (out.empty()) throw std::invalid_argument("dump_section_yaml: no section " + std::string(section));
+  return out;
+}
+
 }  // namespace hstdyn

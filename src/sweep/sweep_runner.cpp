@@ -26,6 +26,7 @@
 #include "hstdyn/io/simulation_inputs.hpp"
 #include "hstdyn/io/sinks.hpp"
 #include "hstdyn/sim/simulation.hpp"
+#include "hstdyn/util/shortest_number.hpp"
 #include "hstdyn/sweep/output_dir.hpp"
 #include "hstdyn/sweep/stop_signals.hpp"
 #include "hstdyn/sweep/sweep_plan.hpp"
@@ -41,19 +42,9 @@ namespace {
 // Tracks shared by the runs whose track settings, curve, run-in and trailing wheel agree
 
 std::string track_key(const Scenario& sc) {
-  const TrackSettings& t = sc.track;
-  const CurveSettings& c = sc.curve;
-  std::ostringstream k;
-  k.precision(17);
-  k << t.enabled << '|' << t.spectrum << '|' << t.file.string() << '|' << t.seed << '|' << t.lambda_min << '|'
-    << t.lambda_max << '|' << t.spacing << '|' << t.runin_length << '|'
-    << track_contact_span(sc.vehicle).second;
-  // The layout is part of the track: runs on different curves share nothing.
-  k << "|curve" << c.radius;
-  if (c.radius > 0)
-    k << '|' << c.left << '|' << c.cant_height << '|' << c.from_start << '|' << c.entry << '|' << c.transition << '|'
-      << c.arc;
-  return k.str();
+  // The layout is part of the track: runs on different curves share nothing. The trailing wheel
+  // comes from the vehicle: where the run-in taper begins.
+  return dump_section_yaml(sc, "track") + dump_section_yaml(sc, "curve") + shortest(track_contact_span(sc.vehicle).second);
 }
 
 // One track per group (SweepTracks), built by the first run that needs it, dropped after the last.

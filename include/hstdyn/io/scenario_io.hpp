@@ -37,6 +37,12 @@ VehicleParams load_vehicle(const std::filesystem::path& file);
 /// unit its key states, absolute paths. Loading it gives back the same Scenario (except `source`).
 std::string dump_scenario_yaml(const Scenario& scenario);
 
+/// One section of that dump (`track`, `contact`, ...; not `vehicle`, whose parameters come from its
+/// own table) as `key: value` lines of every key the key table has in it: what a cache of results
+/// that depend on the section keys on, so that a key added to the table is part of the key.
+/// @throws std::invalid_argument for `vehicle` or a section the table does not have.
+std::string dump_section_yaml(const Scenario& scenario, std::string_view section);
+
 /// The error of a check across several keys, named at the one the user changed: of `keys` (the
 /// check's keys, in its order), the first given on the command line (given last: it overrides the
 /// files), else the first a file gives, else the first at the line of its section, or at the scenario
