@@ -89,6 +89,8 @@ class BearingElement final : public ForceElement {
   double power(const Model& m, double t, const Data& d) const override;
   std::string name() const override;
   std::vector<ElementOutput> outputs() const override;
+  /// Its model's.
+  void breakpoints(double t0, double t1, std::vector<double>& out) const override { model_->breakpoints(t0, t1, out); }
   /// The force of the journal on the axle box last computed into d (N).
   Vec3 force(const Data& d) const;
   const BearingModel& model() const { return *model_; }

@@ -69,6 +69,9 @@ class ForceElement {
   virtual std::vector<ElementState> states() const { return {}; }
   /// The states at rest with the bodies at d's displacements (the static equilibrium's start).
   virtual void rest_states(const Model& /*m*/, const Data& /*d*/, double* /*x*/) const {}
+  /// Appends the times in (t0, t1] (s) at which its force changes abruptly (a defect's edges), so
+  /// that the integrator stops there instead of stepping across them; none by default.
+  virtual void breakpoints(double /*t0*/, double /*t1*/, std::vector<double>& /*out*/) const {}
 
   /// Where its outputs start in Data::outputs and its states in Data::x; set once, when the model
   /// is built.

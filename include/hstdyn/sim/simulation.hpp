@@ -26,7 +26,7 @@
 #include "hstdyn/model/model.hpp"
 #include "hstdyn/sim/channels.hpp"
 #include "hstdyn/sim/statics.hpp"
-#include "hstdyn/solver/cvode_integrator.hpp"
+#include "hstdyn/solver/integrator.hpp"
 #include "hstdyn/track/track.hpp"
 
 namespace hstdyn {
@@ -153,7 +153,7 @@ class Simulation {
   std::pair<double, double> track_range() const { return {s_begin_, s_end_}; }
 
   /// Integrates from the static equilibrium at t_start through the recorded interval, sending each
-  /// sample to `sink`. Throws SolverError when the integrator fails or the run takes more steps than
+  /// sample to `sink`: a Run (sim/run.hpp) advanced to its end. Throws SolverError when the integrator fails or the run takes more steps than
   /// the scenario's limits.max_steps, RunStopped when `control.stop` is set.
   RunResult run(SampleSink& sink, const RunControl& control = {}) const;
 
@@ -165,9 +165,6 @@ class Simulation {
 
  private:
   void build(const SimulationInputs& inputs);
-  void running_safety(const std::vector<const SpatialWheelRail*>& wheels, const std::vector<std::vector<double>>& Y,
-                      const std::vector<std::vector<double>>& Q, RunResult& res) const;
-  std::unique_ptr<CvodeIntegrator> make_integrator(const Eigen::VectorXd& y0) const;
   Scenario scenario_;
   std::shared_ptr<const track::Track> track_;
   std::shared_ptr<const Model> model_;

@@ -16,36 +16,11 @@
 
 #include <Eigen/Core>
 
+#include "hstdyn/solver/integrator.hpp"
+
 namespace hstdyn {
 
-struct SolverStats {
-  long steps = 0;
-  long rhs_evals = 0;         ///< by the integrator (not counting output evaluations)
-  long jac_evals = 0;
-  long lin_setups = 0;
-  long err_test_fails = 0;
-  long nonlin_iters = 0;
-  long nonlin_conv_fails = 0;
-  double last_step = 0;       ///< s
-};
-
-/// The integrator failed: when, with which CVODE flag, and on which state component.
-class SolverError : public std::runtime_error {
- public:
-  SolverError(const std::string& what, double t, std::string flag_name, int worst_component)
-      : std::runtime_error(what), t_(t), flag_(std::move(flag_name)), worst_(worst_component) {}
-  double time() const noexcept { return t_; }
-  const std::string& flag_name() const noexcept { return flag_; }
-  /// State component with the largest weighted local error estimate, −1 if unknown.
-  int worst_component() const noexcept { return worst_; }
-
- private:
-  double t_;
-  std::string flag_;
-  int worst_;
-};
-
-class CvodeIntegrator {
+class CvodeIntegrator final : public Integrator {
  public:
   enum class Method { adams, bdf };
   /// ẏ = f(t, y); f must not allocate in the hot path. It may throw: the exception is rethrown
@@ -59,17 +34,17 @@ class CvodeIntegrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  void set_max_step(double h);
+  void set_max_step(double h) override;
   /// The next step ends exactly at t_stop (s), never beyond it.
-  void set_stop_time(double t_stop);
+  void set_stop_time(double t_stop) override;
   /// Takes one internal step towards t_out and returns the time reached. Throws SolverError.
-  double step(double t_out);
+  double step(double t_out) override;
   /// Solution (k = 0) or its k-th derivative at t within the last step, by CVODE's interpolation.
-  void interpolate(double t, double* y, int k = 0) const;
+  void interpolate(double t, double* y, int k = 0) const override;
   /// Current time of the integrator, s.
-  double time() const;
-  SolverStats stats() const;
-  int size() const { return n_; }
+  double time() const override;
+  SolverStats stats() const override;
+  int size() const override { return n_; }
 
  private:
   struct Handles;
