@@ -32,7 +32,7 @@ inline double contact_speed(const Scenario& sc) {
 /// the load zone (ε = 0.5, ±90°).
 inline double impulse_size(const Scenario& sc, double psi) {
   const auto& b = sc.vehicle.bearing;
-  const double d = sc.fault.width;
+  const double d = sc.faults.front().width;
   const double base = 1 - (1 - std::cos(psi)) / (2 * 0.5);
   if (base <= 0) return 0;
   const double FS = 5 * static_bearing_load(sc) / (b.rollers_per_row * std::cos(b.contact_angle_outer)) *
@@ -45,7 +45,7 @@ inline double impulse_size(const Scenario& sc, double psi) {
 /// α_i on its odd ones.
 inline double radial_share(const Scenario& sc, long n) {
   const auto& b = sc.vehicle.bearing;
-  const bool outer = sc.fault.type == FaultType::outer || (sc.fault.type == FaultType::roller && n % 2 == 0);
+  const bool outer = sc.faults.front().type == FaultType::outer || (sc.faults.front().type == FaultType::roller && n % 2 == 0);
   return std::cos(outer ? b.contact_angle_outer : b.contact_angle_inner);
 }
 
@@ -71,12 +71,12 @@ struct Impacts {
 inline Impacts impacts(const Scenario& sc) {
   const Lines l = kinematic_lines(sc);
   Impacts m;
-  m.type = sc.fault.type;
-  m.position = sc.fault.position;
-  m.phase = sc.fault.phase;
+  m.type = sc.faults.front().type;
+  m.position = sc.faults.front().position;
+  m.phase = sc.faults.front().phase;
   m.w_s = 2 * std::numbers::pi * l.fs;
   m.w_c = 2 * std::numbers::pi * l.ftf;
-  m.duration = sc.fault.width / contact_speed(sc);
+  m.duration = sc.faults.front().width / contact_speed(sc);
   if (m.type == FaultType::outer) {
     m.first = (m.position - m.phase) / m.w_c;
     m.period = 1 / l.bpfo;

@@ -67,7 +67,7 @@ TEST(PaperDefectChannels, ImpulsesAtTheKinematicTimesWithTheirSize) {
   const Scenario sc = test::default_scenario({"duration_s=0.05", "output.sample_rate_hz=100000", channels()});
   const auto& b = sc.vehicle.bearing;
   const double Fr = static_bearing_load(sc);
-  const double d = sc.fault.width, T = 1 / test::kinematic_lines(sc).bpfo, dt = d / contact_speed(sc);
+  const double d = sc.faults.front().width, T = 1 / test::kinematic_lines(sc).bpfo, dt = d / contact_speed(sc);
   const double FT = (2 + 0.96 * (10.0 / 28) * sc.vehicle.gravity * b.roller_diameter * std::pow(d / b.roller_diameter, 2)) *
                     5 * Fr / (b.rollers_per_row * std::cos(b.contact_angle_outer));
   const test::MemorySink s = run(sc);
@@ -109,7 +109,7 @@ TEST(PaperDefectModel, ImpulseAlongTheFaultyContactsNormal) {
     const Scenario sc = test::default_scenario({"fault.type=" + type, "fault.position_deg=15", "fault.phase_deg=7"});
     const auto& b = sc.vehicle.bearing;
     const Vec3 F0(0, 0, static_bearing_load(sc));
-    const PaperFaultBearing m(b, sc.fault, sc.speed, sc.vehicle.wheel_radius, sc.vehicle.gravity, F0);
+    const PaperFaultBearing m(b, sc.faults.front(), sc.speed, sc.vehicle.wheel_radius, sc.vehicle.gravity, F0);
     int checked = 0, inner = 0;
     for (long n = 0; n < 60; ++n) {
       const PaperFaultBearing::Impact imp = m.impact(n);
@@ -145,7 +145,7 @@ TEST(PaperDefectInfo, ImpulseSizeAndTimingOfEachFault) {
       const auto& b = sc.vehicle.bearing;
       const test::Lines l = test::kinematic_lines(sc);
       const double FS = 5 * static_bearing_load(sc) / (b.rollers_per_row * std::cos(b.contact_angle_outer));
-      const double d = sc.fault.width;
+      const double d = sc.faults.front().width;
       const double factor = 2 + 0.96 * (10.0 / 28) * sc.vehicle.gravity * b.roller_diameter * std::pow(d / b.roller_diameter, 2);
       const auto e = model_entry(info(sc), 1);
       EXPECT_EQ(e.at("model"), "paper");
@@ -180,7 +180,7 @@ Scenario roller(std::vector<std::string> sets) {
 
 // Angle of roller j of row 0 at t (no jitter, no lag): φ₀ + ω_c t + 2πj/Z.
 double roller_angle(const Scenario& sc, int j, double t) {
-  return sc.fault.phase + 2 * kPi * test::kinematic_lines(sc).ftf * t + 2 * kPi * j / sc.vehicle.bearing.rollers_per_row;
+  return sc.faults.front().phase + 2 * kPi * test::kinematic_lines(sc).ftf * t + 2 * kPi * j / sc.vehicle.bearing.rollers_per_row;
 }
 
 // Over the defect (a closed form of the geometry): an outer race defect at ψ_d, extent d/R_o; an
@@ -189,16 +189,16 @@ double roller_angle(const Scenario& sc, int j, double t) {
 bool over_defect(const Scenario& sc, double t) {
   const auto& b = sc.vehicle.bearing;
   const test::Lines l = test::kinematic_lines(sc);
-  const double d = sc.fault.width, ck = b.roller_diameter * std::cos(b.kinematic_contact_angle);
-  if (sc.fault.type == FaultType::roller) {
+  const double d = sc.faults.front().width, ck = b.roller_diameter * std::cos(b.kinematic_contact_angle);
+  if (sc.faults.front().type == FaultType::roller) {
     const double half = d / b.roller_diameter, spin = 2 * kPi * l.bsf * t;
     return std::abs(wrap(spin)) < half || std::abs(wrap(spin - kPi)) < half;
   }
-  const bool outer = sc.fault.type == FaultType::outer;
+  const bool outer = sc.faults.front().type == FaultType::outer;
   const double half = d / (b.pitch_diameter + (outer ? ck : -ck));
-  const double at = outer ? sc.fault.position : sc.fault.phase + 2 * kPi * l.fs * t;
+  const double at = outer ? sc.faults.front().position : sc.faults.front().phase + 2 * kPi * l.fs * t;
   for (int j = 0; j < b.rollers_per_row; ++j) {
-    const double psi = (outer ? sc.fault.phase : 0.0) + 2 * kPi * l.ftf * t + 2 * kPi * j / b.rollers_per_row;
+    const double psi = (outer ? sc.faults.front().phase : 0.0) + 2 * kPi * l.ftf * t + 2 * kPi * j / b.rollers_per_row;
     if (std::abs(wrap(psi - at)) < half) return true;
   }
   return false;
@@ -223,7 +223,7 @@ TEST(RollerDefectChannels, TheRollerOverAnOuterRaceSpallLosesItsLoad) {
   test::MemorySink s;
   sim.run(s);
   const int Z = b.rollers_per_row;
-  const double half = sc.fault.width / (b.pitch_diameter + b.roller_diameter * std::cos(b.kinematic_contact_angle));
+  const double half = sc.faults.front().width / (b.pitch_diameter + b.roller_diameter * std::cos(b.kinematic_contact_angle));
   int over = 0;
   double worst = 0, largest = 0;
   for (std::size_t i = 0; i < s.time.size(); ++i) {
@@ -233,7 +233,7 @@ TEST(RollerDefectChannels, TheRollerOverAnOuterRaceSpallLosesItsLoad) {
     double fx = 0, fz = 0, edge = 1;
     bool in = false;
     for (int j = 0; j < Z; ++j) {
-      const double psi = roller_angle(sc, j, t), u = std::abs(wrap(psi - sc.fault.position));
+      const double psi = roller_angle(sc, j, t), u = std::abs(wrap(psi - sc.faults.front().position));
       edge = std::min(edge, std::abs(u - half));
       if (u >= half) continue;
       in = true;
@@ -262,10 +262,10 @@ TEST(RollerDefectModel, DefectForceIsTheFaultyLessTheHealthyBearing) {
       for (const std::string width : {"1", "5"}) {
         const Scenario sc = roller({"fault.type=" + type, "fault.profile=" + profile, "fault.width_mm=" + width,
                                     "fault.position_deg=20", "fault.phase_deg=3"});
-        FaultSettings none = sc.fault;
+        FaultSettings none = sc.faults.front();
         none.type = FaultType::none;
         if (type == "inner") none.phase = 0;  // the inner race fault's phase is the defect's, not the rollers'
-        const HertzRollerBearing faulty(sc.vehicle.bearing, sc.bearing, sc.fault, sc.speed, sc.vehicle.wheel_radius, 0, 1);
+        const HertzRollerBearing faulty(sc.vehicle.bearing, sc.bearing, sc.faults.front(), sc.speed, sc.vehicle.wheel_radius, 0, 1);
         const HertzRollerBearing healthy(sc.vehicle.bearing, sc.bearing, none, sc.speed, sc.vehicle.wheel_radius, 0, 1);
         const BearingKinematics k0 = static_state(make_simulation(sc), 0);
         int over = 0;
@@ -332,7 +332,7 @@ TEST(RollerInfo, ContactLawStiffnessLinesAndDefect) {
       const Scenario f = roller({"fault.type=" + type, "fault.width_mm=" + std::to_string(width)});
       const auto ef = model_entry(info(f), 1);
       const double d = width * 1e-3, r = b.roller_diameter / 2;
-      const double h = std::min(f.fault.depth, r - std::sqrt(r * r - d * d / 4));
+      const double h = std::min(f.faults.front().depth, r - std::sqrt(r * r - d * d / 4));
       const double ck = b.roller_diameter * std::cos(b.kinematic_contact_angle);
       const double radius = type == "outer" ? (b.pitch_diameter + ck) / 2 : type == "inner" ? (b.pitch_diameter - ck) / 2 : r;
       EXPECT_NEAR(ef.at("defect_depth_m").get<double>() / h, 1, 1e-12) << type << width;

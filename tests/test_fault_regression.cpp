@@ -46,7 +46,7 @@ using Envelope = test::LineSpectrum;
 Envelope envelope_of(const Scenario& sc) {
   test::MemorySink sink;
   make_simulation(sc).run(sink);
-  const auto& a = sink["axlebox" + std::to_string(sc.fault.bearing) + "_az"];
+  const auto& a = sink["axlebox" + std::to_string(sc.faults.front().bearing) + "_az"];
   return test::averaged_envelope(a, sc.output.sample_rate, kBandLo, kBandHi);
 }
 
@@ -147,7 +147,7 @@ std::string impulse_channels(int bearing) {
 std::vector<Impulse> run_impulses(const Scenario& sc, test::MemorySink& s) {
   const Simulation sim = make_simulation(sc);
   sim.run(s);
-  const int j = sc.fault.bearing;
+  const int j = sc.faults.front().bearing;
   const std::string jb = std::to_string(j), wb = std::to_string((j + 1) / 2);
   const double Kb = sc.vehicle.bearing.kb, Cb = sc.vehicle.bearing.cb;
   const auto& F0 = sim.statics().bearing_force[static_cast<std::size_t>(j - 1)];

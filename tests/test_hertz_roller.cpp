@@ -128,7 +128,7 @@ RollerStatics roller_statics(const Scenario& sc, int bearing = 0) {
 // Angle of roller j of row 0 from the load's centre at the static time, for a bearing without jitter.
 double roller_angle(const Scenario& sc, const RollerStatics& r, int j) {
   const int Z = sc.vehicle.bearing.rollers_per_row;
-  const double psi = sc.fault.phase + 2 * kPi * test::kinematic_lines(sc).ftf * r.sim->t_start() + 2 * kPi * j / Z;
+  const double psi = sc.faults.front().phase + 2 * kPi * test::kinematic_lines(sc).ftf * r.sim->t_start() + 2 * kPi * j / Z;
   return std::remainder(psi - r.load_angle, 2 * kPi);
 }
 
@@ -316,7 +316,7 @@ TEST(HertzRollerStiffness, MatchesNumericalDerivative) {
   // offset: the defect's centre from roller 0, in units of its extent.
   for (const auto& [profile, offset] :
        {std::pair{DefectProfile::rectangular, 0.0}, std::pair{DefectProfile::half_sine, 0.2}}) {
-    FaultSettings f = sc.fault;
+    FaultSettings f = sc.faults.front();
     f.type = FaultType::outer;
     f.depth = 5e-6;
     f.profile = profile;
@@ -349,7 +349,7 @@ TEST(HertzRollerStatics, CombinedLoadMatchesHarris) {
   Scenario sc = roller_scenario({"vehicle.bearing.radial_clearance_mm=0", "fault.phase_deg=0"});
   const auto& b = sc.vehicle.bearing;
   const int Z = b.rollers_per_row;
-  const HertzRollerBearing m(b, sc.bearing, sc.fault, sc.speed, sc.vehicle.wheel_radius, 0, 1);
+  const HertzRollerBearing m(b, sc.bearing, sc.faults.front(), sc.speed, sc.vehicle.wheel_radius, 0, 1);
   const double ca = std::cos(b.contact_angle_outer), sa = std::sin(b.contact_angle_outer), ta = sa / ca;
   const double Kn = palmgren_kn(b), dr = 20e-6;
   for (double ratio : {0.0, 0.2, 0.4, 0.8}) {  // δ_a tan α / δ_r
@@ -757,7 +757,7 @@ TEST(HertzRollerJitter, TheSeedAloneDecidesThePassages) {
   const auto make = [&](std::uint64_t seed) {
     BearingSettings b = sc.bearing;
     b.slip_seed = seed;
-    return std::make_unique<HertzRollerBearing>(sc.vehicle.bearing, b, sc.fault, sc.speed, sc.vehicle.wheel_radius,
+    return std::make_unique<HertzRollerBearing>(sc.vehicle.bearing, b, sc.faults.front(), sc.speed, sc.vehicle.wheel_radius,
                                                 -0.5, 1.0);
   };
   // A journal pressed 40 µm down into the box (beyond the half clearance), moving a little.

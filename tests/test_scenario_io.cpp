@@ -164,13 +164,13 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.comfort.in_summary, b.comfort.in_summary);
   EXPECT_EQ(a.bearing.model, b.bearing.model);
   EXPECT_EQ(a.bearing.per_bearing, b.bearing.per_bearing);
-  EXPECT_EQ(a.fault.type, b.fault.type);
-  EXPECT_EQ(a.fault.width, b.fault.width);
-  EXPECT_EQ(a.fault.bearing, b.fault.bearing);
-  EXPECT_EQ(a.fault.position, b.fault.position);
-  EXPECT_EQ(a.fault.phase, b.fault.phase);
-  EXPECT_EQ(a.fault.depth, b.fault.depth);
-  EXPECT_EQ(a.fault.profile, b.fault.profile);
+  EXPECT_EQ(a.faults.front().type, b.faults.front().type);
+  EXPECT_EQ(a.faults.front().width, b.faults.front().width);
+  EXPECT_EQ(a.faults.front().bearing, b.faults.front().bearing);
+  EXPECT_EQ(a.faults.front().position, b.faults.front().position);
+  EXPECT_EQ(a.faults.front().phase, b.faults.front().phase);
+  EXPECT_EQ(a.faults.front().depth, b.faults.front().depth);
+  EXPECT_EQ(a.faults.front().profile, b.faults.front().profile);
   EXPECT_EQ(a.bearing.cage_lag, b.bearing.cage_lag);
   EXPECT_EQ(a.bearing.jitter, b.bearing.jitter);
   EXPECT_EQ(a.bearing.slip_seed, b.bearing.slip_seed);
@@ -246,10 +246,10 @@ TEST(ScenarioIo, DefaultScenarioInSiUnits) {
   EXPECT_EQ(s.track.runin_length, 100.0);
   EXPECT_EQ(s.bearing.model, "paper");
   EXPECT_EQ(s.bearing.per_bearing, std::vector<std::string>(8));
-  EXPECT_EQ(s.fault.type, FaultType::outer);
-  EXPECT_DOUBLE_EQ(s.fault.width, 5e-3);
-  EXPECT_EQ(s.fault.bearing, 1);
-  EXPECT_EQ(s.fault.position, 0.0);
+  EXPECT_EQ(s.faults.front().type, FaultType::outer);
+  EXPECT_DOUBLE_EQ(s.faults.front().width, 5e-3);
+  EXPECT_EQ(s.faults.front().bearing, 1);
+  EXPECT_EQ(s.faults.front().position, 0.0);
   EXPECT_EQ(s.solver.method, "adams");
   EXPECT_EQ(s.solver.rtol, 1e-6);
   EXPECT_EQ(s.output.sample_rate, 10000.0);
@@ -335,10 +335,10 @@ output: {sample_rate_hz: 12345.6, format: npy, channels: [axlebox1_az, "bearing 
   EXPECT_EQ(s.bearing.per_bearing[2], first);
   EXPECT_EQ(s.bearing.per_bearing[7], last);
   EXPECT_EQ(s.bearing.per_bearing[0], "");
-  EXPECT_DOUBLE_EQ(s.fault.width, 3.3e-3);
-  EXPECT_DOUBLE_EQ(s.fault.phase, -33.3 * kDeg);
-  EXPECT_DOUBLE_EQ(s.fault.depth, 0.07e-3);
-  EXPECT_EQ(s.fault.profile, DefectProfile::half_sine);
+  EXPECT_DOUBLE_EQ(s.faults.front().width, 3.3e-3);
+  EXPECT_DOUBLE_EQ(s.faults.front().phase, -33.3 * kDeg);
+  EXPECT_DOUBLE_EQ(s.faults.front().depth, 0.07e-3);
+  EXPECT_EQ(s.faults.front().profile, DefectProfile::half_sine);
   EXPECT_DOUBLE_EQ(s.bearing.cage_lag, 0.017);
   EXPECT_DOUBLE_EQ(s.bearing.jitter, 0.003);
   EXPECT_EQ(s.bearing.slip_seed, 99u);
@@ -377,7 +377,7 @@ TEST(ScenarioIo, SetOverrides) {
   EXPECT_EQ(s.vehicle.carbody.mass, 30000.0);
   EXPECT_EQ(s.vehicle.bogie.mass, 2400.0);  // the rest of the vehicle is untouched
   EXPECT_EQ(s.output.channels, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(s.fault.type, FaultType::outer);
+  EXPECT_EQ(s.faults.front().type, FaultType::outer);
   EXPECT_EQ(s.bearing.per_bearing[1], model);
   EXPECT_EQ(s.vehicle.contact.G, 5e-8);
   EXPECT_EQ(load_scenario(kDefault, {"output.channels=all"}).output.channels, std::vector<std::string>{"all"});
@@ -842,15 +842,15 @@ std::vector<KeyCase> key_cases() {
       {"bearing.slip_seed", "99", {}, [](const Scenario& s) { return s.bearing.slip_seed == 99; }, "99"},
       {"bearing.row_phase_deg", "8.5", {}, [](const Scenario& s) { return std::abs(s.bearing.row_phase - 8.5 * kDeg) < 1e-15; },
        "8.5"},
-      {"fault.type", "inner", {}, [](const Scenario& s) { return s.fault.type == FaultType::inner; }, "inner"},
-      {"fault.width_mm", "3.5", {}, [](const Scenario& s) { return s.fault.width == 3.5 * 1e-3; }, "3.5"},
-      {"fault.bearing", "7", {}, [](const Scenario& s) { return s.fault.bearing == 7; }, "7"},
-      {"fault.position_deg", "12.5", {}, [](const Scenario& s) { return std::abs(s.fault.position - 12.5 * kDeg) < 1e-15; },
+      {"fault.type", "inner", {}, [](const Scenario& s) { return s.faults.front().type == FaultType::inner; }, "inner"},
+      {"fault.width_mm", "3.5", {}, [](const Scenario& s) { return s.faults.front().width == 3.5 * 1e-3; }, "3.5"},
+      {"fault.bearing", "7", {}, [](const Scenario& s) { return s.faults.front().bearing == 7; }, "7"},
+      {"fault.position_deg", "12.5", {}, [](const Scenario& s) { return std::abs(s.faults.front().position - 12.5 * kDeg) < 1e-15; },
        "12.5"},
-      {"fault.phase_deg", "-33.5", {}, [](const Scenario& s) { return std::abs(s.fault.phase + 33.5 * kDeg) < 1e-15; },
+      {"fault.phase_deg", "-33.5", {}, [](const Scenario& s) { return std::abs(s.faults.front().phase + 33.5 * kDeg) < 1e-15; },
        "-33.5"},
-      {"fault.depth_mm", "0.5", {}, [](const Scenario& s) { return s.fault.depth == 0.5 * 1e-3; }, "0.5"},
-      {"fault.profile", "half-sine", {}, [](const Scenario& s) { return s.fault.profile == DefectProfile::half_sine; },
+      {"fault.depth_mm", "0.5", {}, [](const Scenario& s) { return s.faults.front().depth == 0.5 * 1e-3; }, "0.5"},
+      {"fault.profile", "half-sine", {}, [](const Scenario& s) { return s.faults.front().profile == DefectProfile::half_sine; },
        "half-sine"},
       {"solver.method", "bdf", {}, [](const Scenario& s) { return s.solver.method == "bdf"; }, "bdf"},
       {"solver.rtol", "3e-07", {}, [](const Scenario& s) { return s.solver.rtol == 3e-7; }, "3e-07"},

@@ -2,9 +2,10 @@
 
 namespace hstdyn {
 
-BearingElement::BearingElement(int index, Attachment journal, Attachment axlebox,
+BearingElement::BearingElement(int index, std::string name, Attachment journal, Attachment axlebox,
                                std::unique_ptr<const BearingModel> model, bool lateral)
-    : index_(index), journal_(journal), axlebox_(axlebox), model_(std::move(model)), lateral_(lateral) {}
+    : index_(index), name_(std::move(name)), journal_(journal), axlebox_(axlebox), model_(std::move(model)),
+      lateral_(lateral) {}
 
 std::vector<ElementOutput> BearingElement::outputs() const {
   const std::string p = name() + "_";
@@ -24,7 +25,7 @@ Vec3 BearingElement::force(const Data& d) const {
   return lateral_ ? Vec3(out[0], out[1], out[2]) : Vec3(out[0], 0.0, out[1]);
 }
 
-std::string BearingElement::name() const { return "bearing" + std::to_string(index_ + 1); }
+std::string BearingElement::name() const { return name_; }
 
 BearingKinematics BearingElement::kinematics(const Model& m, double t, const Data& d) const {
   BearingKinematics k;

@@ -17,8 +17,8 @@ using Factory = std::function<std::unique_ptr<const BearingModel>(const BearingC
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> r = {
       {"linear", [](const BearingContext& c) -> std::unique_ptr<const BearingModel> {
-         if (c.faulty)
-           throw InputError({}, 0, "fault.bearing",
+         if (c.faulty())
+           throw InputError({}, 0, c.fault_key,
                             "bearing " + std::to_string(c.index) + " uses the 'linear' model, which has no "
                             "fault; choose a fault model for it (bearing.model or bearing.per_bearing), "
                             "e.g. 'paper' or 'hertz-roller'");
@@ -27,18 +27,14 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // The paper's impulses on the linear bearing; on a healthy bearing it is the linear one.
       {"paper", [](const BearingContext& c) {
          const Scenario& s = *c.scenario;
-         FaultSettings fault = s.fault;
-         if (!c.faulty) fault.type = FaultType::none;
-         return std::make_unique<const PaperFaultBearing>(s.vehicle.bearing, fault, s.speed,
+         return std::make_unique<const PaperFaultBearing>(s.vehicle.bearing, c.fault, s.speed,
                                                           s.vehicle.wheel_radius, s.vehicle.gravity,
                                                           c.static_force);
        }},
       // Roller-by-roller Hertz contact; the fault, if in this bearing, as a local loss of contact depth.
       {"hertz-roller", [](const BearingContext& c) {
          const Scenario& s = *c.scenario;
-         FaultSettings fault = s.fault;
-         if (!c.faulty) fault.type = FaultType::none;
-         return std::make_unique<const HertzRollerBearing>(s.vehicle.bearing, s.bearing, fault, s.speed,
+         return std::make_unique<const HertzRollerBearing>(s.vehicle.bearing, s.bearing, c.fault, s.speed,
                                                            s.vehicle.wheel_radius, c.t_begin, c.t_end);
        }},
   };

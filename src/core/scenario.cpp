@@ -2,6 +2,22 @@
 
 namespace hstdyn {
 
+const FaultSettings* Scenario::fault_in(int number) const {
+  for (const FaultSettings& f : faults)
+    if (f.type != FaultType::none && f.bearing == number) return &f;
+  return nullptr;
+}
+
+std::string Scenario::fault_key(std::size_t i, std::string_view sub) const {
+  return (faults.size() == 1 ? std::string("fault.") : "faults." + std::to_string(i + 1) + ".") + std::string(sub);
+}
+
+bool Scenario::healthy() const {
+  for (const FaultSettings& f : faults)
+    if (f.type != FaultType::none) return false;
+  return true;
+}
+
 InputError located(const Scenario& sc, const InputError& e) {
   if (!e.file().empty() || e.line() > 0) return e;
   const auto it = sc.origins.find(e.key());

@@ -21,19 +21,25 @@ namespace hstdyn {
 namespace {
 
 // A bearing's model comes from the scenario: bearing.per_bearing, else bearing.model.
-std::unique_ptr<ForceElement> make_bearing(const ConnectionLayout&, const ElementContext& x) {
+std::unique_ptr<ForceElement> make_bearing(const ConnectionLayout& c, const ElementContext& x) {
   const Scenario& sc = *x.scenario;
   BearingContext ctx;
   ctx.index = x.number;
   ctx.scenario = &sc;
   std::tie(ctx.t_begin, ctx.t_end) = run_interval(sc);
-  ctx.faulty = sc.fault.type != FaultType::none && sc.fault.bearing == x.number;
+  if (const FaultSettings* f = sc.fault_in(x.number)) {
+    ctx.fault = *f;
+    ctx.fault_key = sc.fault_key(static_cast<std::size_t>(f - sc.faults.data()), "bearing");
+  } else {
+    if (sc.faults.size() == 1) ctx.fault = sc.faults.front();
+    ctx.fault.type = FaultType::none;
+  }
   if (x.static_bearing_forces && static_cast<std::size_t>(x.number) <= x.static_bearing_forces->size())
     ctx.static_force = (*x.static_bearing_forces)[static_cast<std::size_t>(x.number - 1)];
   const auto& per = sc.bearing.per_bearing;
   const std::size_t k = static_cast<std::size_t>(x.number - 1);
   const std::string& model = k < per.size() && !per[k].empty() ? per[k] : sc.bearing.model;
-  return std::make_unique<BearingElement>(x.number - 1, x.points[0], x.points[1], make_bearing_model(model, ctx),
+  return std::make_unique<BearingElement>(x.number - 1, c.name, x.points[0], x.points[1], make_bearing_model(model, ctx),
                                           x.model->kind != ModelKind::vertical2d);
 }
 

@@ -408,8 +408,55 @@ void apply_set(YamlNode& root, const std::string& set) {
 // The sections and keys come from the table (io/scenario_keys.hpp); what follows reads them and
 // checks what no single key can: the band, the spacing against it, a measured track's file.
 
+// A `faults:` list: each item a map of the `fault` section's keys, read through their readers (so
+// checked as they are), named `faults.N.KEY`; its bearing a number or the layout's name of a bearing.
+void read_faults(const YamlNode& root, Scenario& s) {
+  const YamlNode* list = root.find("faults");
+  if (list == nullptr) return;
+  // At the key's line (a list's first item may start below it).
+  const auto refuse = [&](const std::string& what) {
+    const auto it = s.origins.find("faults");
+    if (it == s.origins.end()) fail(*list, "faults", what);
+    throw InputError(it->second.file, it->second.line, "faults", what);
+  };
+  if (root.find("fault") != nullptr) refuse("give one defect as `fault:` or several as `faults:`, not both");
+  if (list->kind != YamlNode::Kind::sequence || list->items.empty())
+    refuse("expected a list of defects, each a mapping of the keys of `fault` (docs/bearing-faults.md)");
+  const std::vector<std::string_view> keys = scenario_section_keys("fault");
+  std::vector<std::string> bearing_names;
+  for (const ConnectionLayout& c : s.vehicle.layout.connections)
+    if (c.law == "bearing") bearing_names.push_back(c.name);
+  s.faults.clear();
+  for (std::size_t i = 0; i < list->items.size(); ++i) {
+    const YamlNode& item = list->items[i];
+    const std::string at = "faults." + std::to_string(i + 1);
+    require_map(item, at);
+    check_keys(item, at, keys);
+    if (item.find("type") == nullptr) fail(item, at + ".type", "missing: each defect of a list names its type");
+    Scenario one;
+    for (const ScenarioKey& k : scenario_keys()) {
+      if (k.key.rfind("fault.", 0) != 0 || !k.read) continue;
+      const std::string sub = k.key.substr(6);
+      const YamlNode* n = item.find(sub);
+      if (n == nullptr) continue;
+      if (sub == "bearing" && n->kind == YamlNode::Kind::scalar) {
+        const auto named = std::find(bearing_names.begin(), bearing_names.end(), n->value);
+        if (named != bearing_names.end()) {
+          one.faults.front().bearing = static_cast<int>(named - bearing_names.begin()) + 1;
+          continue;
+        }
+      }
+      k.read(*n, at + "." + sub, one);
+    }
+    if (one.faults.front().type == FaultType::none)
+      fail(*item.find("type"), at + ".type", "a defect of a list has a type: outer, inner or roller (a healthy run has no list)");
+    s.faults.push_back(one.faults.front());
+  }
+}
+
 void read_keys(const YamlNode& root, Scenario& s) {
-  const std::vector<std::string_view> sections = scenario_sections();
+  std::vector<std::string_view> sections = scenario_sections();
+  sections.push_back("faults");
   check_keys(root, "", sections);
   for (std::string_view section : sections) {
     const YamlNode* n = root.find(section);
@@ -424,6 +471,7 @@ void read_keys(const YamlNode& root, Scenario& s) {
   for (const ScenarioKey& k : scenario_keys())
     if (k.read)
       if (const YamlNode* n = find_key(root, k.key)) k.read(*n, k.key, s);
+  read_faults(root, s);
 }
 
 // Why `p` cannot be read as an input file, or nothing.
@@ -471,8 +519,8 @@ void check_track(const YamlNode& root, const Scenario& s) {
 
 // A defect lies on one surface of the bearing: it cannot be as long as that surface's circumference
 // (the models take the width as an arc of it: docs/bearing-faults.md).
-void check_fault(const Scenario& s) {
-  const FaultSettings& f = s.fault;
+void check_fault(const Scenario& s, std::size_t i) {
+  const FaultSettings& f = s.faults[i];
   if (f.type == FaultType::none) return;
   const BearingParams& b = s.vehicle.bearing;
   const double cos_k = std::cos(b.kinematic_contact_angle);
@@ -500,11 +548,38 @@ void check_fault(const Scenario& s) {
   const std::string what = "a defect " + fmt(in_key_unit(f.width, kMm)) + " mm wide does not fit on " + surface +
                            ", whose circumference " + formula + " is " + fmt_fixed(circumference * kMm, 2) +
                            " mm; expected a width below it";
-  if (f.type == FaultType::roller)
-    throw cross_key_error(s, {"fault.width_mm", "vehicle.bearing.roller_diameter_mm"}, what);
-  throw cross_key_error(s, {"fault.width_mm", "vehicle.bearing.pitch_diameter_mm", "vehicle.bearing.roller_diameter_mm",
+  const std::string width = s.fault_key(i, "width_mm");
+  if (f.type == FaultType::roller) throw cross_key_error(s, {width, "vehicle.bearing.roller_diameter_mm"}, what);
+  throw cross_key_error(s, {width, "vehicle.bearing.pitch_diameter_mm", "vehicle.bearing.roller_diameter_mm",
                             "vehicle.bearing.kinematic_contact_angle_deg"},
                         what);
+}
+
+// Where on its surface a defect lies, as the scenario places it: an outer race defect at its
+// position, an inner race one and a defective roller at their angle at t = 0.
+double fault_place(const FaultSettings& f) { return f.type == FaultType::outer ? f.position : f.phase; }
+
+// Each defect fits on its surface; two defects are in two bearings (the models carry one defect a
+// bearing), and two at one spot of one surface are one defect given twice.
+void check_faults(const Scenario& s) {
+  for (std::size_t i = 0; i < s.faults.size(); ++i) check_fault(s, i);
+  for (std::size_t j = 1; j < s.faults.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const FaultSettings &a = s.faults[i], &b = s.faults[j];
+      if (a.bearing != b.bearing) continue;
+      const std::string key = s.fault_key(j, "bearing");
+      const std::string other = "faults." + std::to_string(i + 1);
+      const auto it = s.origins.find(key);
+      const KeyOrigin at = it != s.origins.end() ? it->second : KeyOrigin{s.source, 0};
+      if (a.type == b.type && fault_place(a) == fault_place(b))
+        throw InputError(at.file, at.line, key,
+                         "two defects at one spot of one surface (bearing " + std::to_string(b.bearing) + ", as " + other +
+                             "): give each defect once");
+      throw InputError(at.file, at.line, key,
+                       "bearing " + std::to_string(b.bearing) + " already carries " + other +
+                           "; each bearing model carries one defect, so each defect of a list needs a bearing of "
+                           "its own (docs/bearing-faults.md)");
+    }
 }
 
 // The wheel–rail contact (docs/contact.md): what no single key can check, and the built-in
@@ -588,6 +663,13 @@ void record_origins(const YamlNode& map, const std::string& prefix,
     const bool command_line = v.line == 0 && v.file().empty();  // a --set value
     out[key] = command_line ? KeyOrigin{} : KeyOrigin{map.keys[i].file(), map.keys[i].line};
     if (map.items[i].is_map()) record_origins(map.items[i], key + ".", out);
+    if (map.items[i].kind == YamlNode::Kind::sequence)  // a list of maps (faults): its items as key.N
+      for (std::size_t j = 0; j < map.items[i].items.size(); ++j) {
+        const YamlNode& item = map.items[i].items[j];
+        const std::string at = key + "." + std::to_string(j + 1);
+        out[at] = command_line ? KeyOrigin{} : KeyOrigin{item.file(), item.line};
+        if (item.is_map()) record_origins(item, at + ".", out);
+      }
   }
 }
 
@@ -636,7 +718,7 @@ Scenario build_scenario(YamlNode& root, const fs::path& file, const std::vector<
 
   read_keys(root, s);
   check_track(root, s);
-  check_fault(s);
+  check_faults(s);
   check_limits(s, root, find_key(root, "limits"), find_key(root, "solver.max_step_s"));
   require_utf8_path(s.source, nullptr, "");
   require_utf8_path(s.vehicle_file, file_node, "vehicle.file");
@@ -712,6 +794,24 @@ VehicleParams load_vehicle(const fs::path& file) {
   return read_vehicle(root, VehicleLayer{});
 }
 
+namespace {
+
+void write_faults(std::ostream& o, const Scenario& s) {
+  o << "faults:\n";
+  for (const FaultSettings& f : s.faults) {
+    Scenario one;
+    one.faults = {f};
+    const char* lead = "  - ";
+    for (const ScenarioKey& k : scenario_keys()) {
+      if (k.key.rfind("fault.", 0) != 0) continue;
+      o << lead << k.key.substr(6) << ": " << k.write(one) << "\n";
+      lead = "    ";
+    }
+  }
+}
+
+}  // namespace
+
 std::string dump_scenario_yaml(const Scenario& s) {
   std::ostringstream o;
   o << "# Fully resolved hstdyn scenario: every key, each number in the unit its key states.\n";
@@ -722,6 +822,13 @@ std::string dump_scenario_yaml(const Scenario& s) {
     if (dot == std::string_view::npos) {
       section = {};
       o << key << ": " << k.write(s) << "\n";
+      continue;
+    }
+    // Several defects: a `faults:` list where the `fault` section stands (one is that section, so
+    // that its run id is the single form's).
+    if (key.substr(0, dot) == "fault" && s.faults.size() > 1) {
+      if (section != "fault") write_faults(o, s);
+      section = "fault";
       continue;
     }
     if (key.substr(0, dot) != section) {

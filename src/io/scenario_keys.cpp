@@ -377,20 +377,20 @@ std::vector<ScenarioKey> make_table() {
                    [](Scenario& s) -> double& { return s.bearing.row_phase; },
                    "`hertz-roller`: angle of row 2's rollers against row 1's (0: in phase)"));
 
-  t.push_back(named<FaultType>("fault.type", kFaultTypes, [](Scenario& s) -> FaultType& { return s.fault.type; }));
-  t.push_back(real("fault.width_mm", "mm", kMm, Range{0, 50}, [](Scenario& s) -> double& { return s.fault.width; },
+  t.push_back(named<FaultType>("fault.type", kFaultTypes, [](Scenario& s) -> FaultType& { return s.faults.front().type; }));
+  t.push_back(real("fault.width_mm", "mm", kMm, Range{0, 50}, [](Scenario& s) -> double& { return s.faults.front().width; },
                    "circumferential width d of the defect"));
-  t.push_back(integer("fault.bearing", 1, 8, [](Scenario& s) -> int& { return s.fault.bearing; },
+  t.push_back(integer("fault.bearing", 1, 8, [](Scenario& s) -> int& { return s.faults.front().bearing; },
                       "the bearing that carries it (the vehicle must have it)"));
-  t.push_back(real("fault.position_deg", "deg", kDeg, Range{-360, 360}, [](Scenario& s) -> double& { return s.fault.position; },
+  t.push_back(real("fault.position_deg", "deg", kDeg, Range{-360, 360}, [](Scenario& s) -> double& { return s.faults.front().position; },
                    "outer race: angle of the defect from the load-zone centre"));
-  t.push_back(real("fault.phase_deg", "deg", kDeg, Range{-360, 360}, [](Scenario& s) -> double& { return s.fault.phase; },
+  t.push_back(real("fault.phase_deg", "deg", kDeg, Range{-360, 360}, [](Scenario& s) -> double& { return s.faults.front().phase; },
                    "outer race: angle of roller 0 at t = 0; inner race: angle of the defect at t = 0; roller: angle "
                    "of the defective roller at t = 0 (docs/bearing-faults.md)"));
-  t.push_back(real("fault.depth_mm", "mm", kMm, Range{0, 10}, [](Scenario& s) -> double& { return s.fault.depth; },
+  t.push_back(real("fault.depth_mm", "mm", kMm, Range{0, 10}, [](Scenario& s) -> double& { return s.faults.front().depth; },
                    "`hertz-roller`: depth of the defect, limited to how far a roller sinks into a defect of this width"));
   t.push_back(named<DefectProfile>("fault.profile", kDefectProfiles,
-                                   [](Scenario& s) -> DefectProfile& { return s.fault.profile; },
+                                   [](Scenario& s) -> DefectProfile& { return s.faults.front().profile; },
                                    "`hertz-roller`: shape of the extra clearance over the defect"));
 
   t.push_back(choice(

@@ -302,16 +302,36 @@ std::string value_at(const nlohmann::ordered_json& j, const std::string& key) {
   return cur->dump();
 }
 
-std::string labels_of(const Scenario& sc, const nlohmann::ordered_json& resolved) {
-  const nlohmann::ordered_json& f = resolved["fault"];
-  const bool healthy = sc.fault.type == FaultType::none;
-  nlohmann::ordered_json j;
-  j["fault_type"] = f["type"];
-  j["fault_width_mm"] = healthy ? nlohmann::ordered_json(0) : f["width_mm"];
-  j["fault_bearing"] = healthy ? nlohmann::ordered_json(0) : f["bearing"];
-  j["fault_angle_deg"] = sc.fault.type == FaultType::outer   ? f["position_deg"]
-                         : sc.fault.type == FaultType::inner ? f["phase_deg"]
+// One defect's labels: its type, width, bearing and angle (the outer race defect's position, the
+// inner race defect's angle at t = 0; null for a roller), as the resolved scenario gives them.
+void fault_labels(nlohmann::ordered_json& j, const FaultSettings& fault, const nlohmann::ordered_json& f,
+                  const std::string& prefix) {
+  const bool healthy = fault.type == FaultType::none;
+  j[prefix + "type"] = f["type"];
+  j[prefix + "width_mm"] = healthy ? nlohmann::ordered_json(0) : f["width_mm"];
+  j[prefix + "bearing"] = healthy ? nlohmann::ordered_json(0) : f["bearing"];
+  j[prefix + "angle_deg"] = fault.type == FaultType::outer   ? f["position_deg"]
+                            : fault.type == FaultType::inner ? f["phase_deg"]
                                                              : nlohmann::ordered_json(nullptr);
+}
+
+std::string labels_of(const Scenario& sc, const nlohmann::ordered_json& resolved) {
+  nlohmann::ordered_json j;
+  if (sc.faults.size() == 1) {
+    fault_labels(j, sc.faults.front(), resolved["fault"], "fault_");
+  } else {  // several defects: each in `faults`, the single-defect columns empty
+    j["fault_type"] = "several";
+    j["fault_width_mm"] = 0;
+    j["fault_bearing"] = 0;
+    j["fault_angle_deg"] = nullptr;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+      nlohmann::ordered_json one;
+      fault_labels(one, sc.faults[i], resolved["faults"][i], "");
+      list.push_back(std::move(one));
+    }
+    j["faults"] = std::move(list);
+  }
   j["speed_kmh"] = resolved["speed_kmh"];
   const VehicleParams& v = sc.vehicle;
   j["axle_load_kg"] = (v.carbody.mass + 2 * v.bogie.mass + 4 * v.wheelset.mass + 8 * v.axlebox.mass) / 4;

@@ -247,9 +247,13 @@ std::shared_ptr<const Model> build_model(const Scenario& sc, std::shared_ptr<con
     if (const auto* wheel = dynamic_cast<const WheelRailContact*>(e.get())) m->wheels.push_back(wheel);
     m->elements.push_back(std::move(e));
   }
-  if (sc.fault.type != FaultType::none && sc.fault.bearing > static_cast<int>(m->bearings.size()))
-    throw InputError({}, 0, "fault.bearing", "bearing " + std::to_string(sc.fault.bearing) + " does not exist: the vehicle has " +
-                                                 std::to_string(m->bearings.size()) + " bearings");
+  for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+    const FaultSettings& f = sc.faults[i];
+    if (f.type != FaultType::none && f.bearing > static_cast<int>(m->bearings.size()))
+      throw InputError({}, 0, sc.fault_key(i, "bearing"), "bearing " + std::to_string(f.bearing) +
+                                                              " does not exist: the vehicle has " +
+                                                              std::to_string(m->bearings.size()) + " bearings");
+  }
   return m;
 }
 

@@ -91,7 +91,7 @@ void Simulation::build(const SimulationInputs& inputs) {
   Scenario reference = sc;
   reference.bearing.model = reference_bearing_model();
   reference.bearing.per_bearing.assign(reference.bearing.per_bearing.size(), "");
-  reference.fault.type = FaultType::none;
+  for (FaultSettings& f : reference.faults) f.type = FaultType::none;
   const auto reference_model = build_model(reference, track_, nullptr, inputs.contact_table);
   if (track_->layout().straight()) {
     statics_ = solve_static(*reference_model, t_start_);

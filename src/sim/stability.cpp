@@ -60,7 +60,7 @@ Scenario running_scenario(const Scenario& sc) {
   s.track.enabled = false;
   s.curve = {};
   s.track.runin_length = 0;
-  s.fault.type = FaultType::none;
+  for (FaultSettings& f : s.faults) f.type = FaultType::none;
   return s;
 }
 

@@ -246,6 +246,14 @@ int cmd_sweep_export(const ExportOptions& o) {
   if (!(o.window_s > 0) || !(o.hop_s > 0) || !std::isfinite(o.window_s) || !std::isfinite(o.hop_s))
     throw InputError({}, 0, "--window-s", "the window and the hop must be positive numbers of seconds");
   const std::vector<ordered_json> runs = checked_manifest(dir / "manifest.jsonl", plan);
+  // A data set labels one defect a run (its fault_* columns): a run with several is refused until
+  // the labels hold a list (their `faults`, as plan.jsonl has them).
+  for (const ordered_json& r : runs)
+    if (r["labels"]["fault_type"] == "several")
+      throw InputError(dir / "manifest.jsonl", 0, "labels.fault_type",
+                       "run " + r["index"].dump() + " (" + r["id"].get<std::string>() + ") has several defects (a "
+                       "faults: list): a data set labels one defect a run, so this sweep cannot be exported yet; "
+                       "export a sweep of single-defect runs");
 
   // What can be known before the file is begun is checked first: each successful run's summary (its
   // channels, rate and length), and that the windows fit in at least one run.

@@ -69,7 +69,8 @@ constexpr Field kSettingsFields[] = {
 constexpr Field kSummaryFields[] = {{"samples", Kind::count}, {"sample_rate_hz", Kind::number},
                                     {"channels", Kind::object}};
 constexpr std::string_view kStatuses[] = {"ok", "failed"};
-constexpr std::string_view kFaultTypes[] = {"none", "outer", "inner", "roller"};
+// "several": a run of a `faults:` list, whose labels hold each defect in `faults`.
+constexpr std::string_view kFaultTypes[] = {"none", "outer", "inner", "roller", "several"};
 constexpr std::string_view kSeedPolicies[] = {"shared", "per-run"};
 
 const char* expected(Kind k) {

@@ -35,7 +35,7 @@ if(HSTDYN_PYTHON)
                      $<TARGET_FILE:hstdyn_cli> ${PROJECT_SOURCE_DIR} ${case})
     set_tests_properties(cli_env_${case} PROPERTIES TIMEOUT 180 LABELS "cli;env_fault" SKIP_RETURN_CODE 77)
   endforeach()
-  foreach(case IN ITEMS run_list run_id curves outputs determinism bad_input export)
+  foreach(case IN ITEMS run_list run_id curves outputs determinism bad_input export several_faults)
     add_test(NAME cli_sweep_${case}
              COMMAND ${HSTDYN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py
                      $<TARGET_FILE:hstdyn_cli> ${PROJECT_SOURCE_DIR} ${case})

@@ -48,7 +48,7 @@ with open(VEHICLE) as _f:
     VEHICLE_TEXT = _f.read()
 SHORT = ["--set", "duration_s=0.05", "--set", "track.runin_m=10"]
 CMD = "<command line>"
-MIN_TOTAL = 466
+MIN_TOTAL = 471
 WORKERS = 2
 
 
@@ -425,6 +425,19 @@ def semantics_cases():
             [r"more than limits\.max_output_gb"])
     refused("fault on a linear bearing", "bearing:\n  model: linear\nfault:\n  type: outer\n  width_mm: 5\n  bearing: 3\n",
             "bearing: 3", "fault.bearing", [r"bearing 3 uses the 'linear' model, which has no fault"])
+    # Several defects (a `faults:` list): each item's keys as the `fault` section's, named faults.N.KEY.
+    paper = "bearing:\n  model: paper\n"
+    refused("faults: a bearing past 8", paper + "faults:\n  - {type: outer, bearing: 1}\n  - {type: inner, bearing: 9}\n",
+            "bearing: 9", "faults.2.bearing", [r"integer in \[1, 8\], got 9"])
+    refused("faults: two at one spot", paper + "faults:\n  - {type: outer, bearing: 2}\n  - {type: outer, bearing: 2}\n",
+            "bearing: 2}", "faults.2.bearing", [r"two defects at one spot of one surface"], nth=2)
+    refused("faults: two in one bearing", paper + "faults:\n  - {type: outer, bearing: 2}\n  - {type: inner, bearing: bearing2}\n",
+            "bearing: bearing2", "faults.2.bearing", [r"already carries faults\.1"])
+    refused("faults: with a fault section", paper + "fault:\n  type: outer\nfaults:\n  - {type: inner}\n", "faults:", "faults",
+            [r"not both"])
+    refused("faults: on a linear bearing", "bearing:\n  model: paper\n  per_bearing: {6: linear}\n"
+            "faults:\n  - {type: outer, bearing: 1}\n  - {type: inner, bearing: 6}\n", "bearing: 6}", "faults.2.bearing",
+            [r"bearing 6 uses the 'linear' model, which has no fault"])
     c.append(Case("vehicle file missing", run(), {"s.yaml": "vehicle:\n  file: nowhere.yaml\n"}, where="s.yaml",
                   line=2, key="vehicle.file", expect=[r"nowhere\.yaml' does not exist"]))
     c.append(Case("vehicle file a directory", run(), {"s.yaml": "vehicle:\n  file: vdir\n", "vdir": Dir()},

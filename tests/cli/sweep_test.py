@@ -530,7 +530,44 @@ parts:
     check(r.returncode == 2, "export of a file that is not a sweep: exit %d" % r.returncode)
 
 
+def case_several_faults(tmp):
+    """A sweep of runs with two defects: each run's labels list both; its export is refused, nothing written."""
+    with open(DEFAULT) as f:
+        text = f.read()
+    base_text = []
+    skip = False
+    for line in text.splitlines():
+        if line.startswith("fault:"):
+            skip = True
+        elif line and not line.startswith((" ", "#")):
+            skip = False
+        if not skip:
+            base_text.append(line.replace("../vehicles/", os.path.join(base.SOURCE, "data", "vehicles") + "/"))
+    scen = os.path.join(tmp, "two.yaml")
+    with open(scen, "w") as f:
+        f.write("\n".join(base_text) + "\nfaults:\n  - {type: outer, width_mm: 5, bearing: 1}\n"
+                "  - {type: inner, width_mm: 3, bearing: bearing6}\n")
+    p = os.path.join(tmp, "two_sweep.yaml")
+    with open(p, "w") as f:
+        f.write("scenario: %s\nset: {duration_s: 0.3, track.runin_m: 10}\ngrid: {speed_kmh: [300, 350]}\n" % scen)
+    sweep = os.path.join(tmp, "sweep")
+    ok(["sweep", p, "--out", sweep, "-j", "2"], tmp, "sweep of two-defect runs")
+    with open(os.path.join(sweep, "manifest.jsonl")) as f:
+        manifest = [json.loads(line) for line in f]
+    check(len(manifest) == 2, "two runs, got %d" % len(manifest))
+    for m in manifest:
+        lab = m["labels"]
+        check(lab["fault_type"] == "several" and lab["fault_bearing"] == 0 and
+              [(d["type"], d["width_mm"], d["bearing"]) for d in lab["faults"]] == [("outer", 5, 1), ("inner", 3, 6)],
+              "labels of a two-defect run: %s" % lab)
+    out = os.path.join(tmp, "ds.h5")
+    r = hstdyn(["sweep", "export", sweep, "--out", out], tmp)
+    check(r.returncode == 2 and "several defects" in r.stderr and not os.path.exists(out),
+          "export of a two-defect sweep: exit %d, %s" % (r.returncode, r.stderr))
+
+
 CASES = {
+    "several_faults": case_several_faults,
     "export": case_export,
     "run_list": case_run_list,
     "run_id": case_run_id,

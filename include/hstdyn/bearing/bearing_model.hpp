@@ -81,7 +81,8 @@ class BearingModel {
 /// its defect) and bearing<k>_defect_fx, _fy, _fz, the defect's share of that force (N).
 class BearingElement final : public ForceElement {
  public:
-  BearingElement(int index, Attachment journal, Attachment axlebox,
+  /// `name`: the layout's, the prefix of its channels.
+  BearingElement(int index, std::string name, Attachment journal, Attachment axlebox,
                  std::unique_ptr<const BearingModel> model, bool lateral);
   void add_forces(const Model& m, double t, Data& d) const override;
   double potential_energy(const Model& m, double t, const Data& d) const override;
@@ -100,6 +101,7 @@ class BearingElement final : public ForceElement {
 
  private:
   int index_;
+  std::string name_;
   Attachment journal_, axlebox_;
   std::unique_ptr<const BearingModel> model_;
   bool lateral_;

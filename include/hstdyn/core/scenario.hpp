@@ -167,7 +167,15 @@ struct Scenario {
   CurveSettings curve;
   ComfortSettings comfort;
   BearingSettings bearing;
-  FaultSettings fault;
+  /// The bearing defects: one item for a `fault:` section (its type may be none: healthy), or the
+  /// items of a `faults:` list, each in a bearing of its own (docs/bearing-faults.md). Never empty.
+  std::vector<FaultSettings> faults{FaultSettings{}};
+  /// The defect that bearing `number` (1-based) carries, or null.
+  const FaultSettings* fault_in(int number) const;
+  /// No bearing carries a defect.
+  bool healthy() const;
+  /// The key `sub` of defect i as the user gives it: `fault.SUB` for one, `faults.N.SUB` in a list.
+  std::string fault_key(std::size_t i, std::string_view sub) const;
   SolverSettings solver;
   OutputSettings output;
   RunLimits limits;
