@@ -57,7 +57,8 @@ SolverError explained(const Model& model, const SolverError& error);
 
 class Run {
  public:
-  /// A run of `sim` from its static equilibrium at sim.t_start(), recording into `sink` (begun here).
+  /// A run of `sim` from its static equilibrium at sim.t_start(), recording into `sink` (begun here);
+  /// both must outlive the run.
   Run(const Simulation& sim, SampleSink& sink, RunControl control = {});
   ~Run();
   Run(const Run&) = delete;
