@@ -16,7 +16,7 @@ namespace {
 class Comfort final : public RunObserver {
  public:
   Comfort(const Simulation& sim, long samples)
-      : m_(sim.model()), rate_(sim.scenario().output.sample_rate), samples_(samples) {
+      : m_(sim.model()), rate_(sim.scenario().output.sample_rate) {
     const bool wanted = sim.scenario().comfort.in_summary;
     active_ = wanted && !m_.floor_points.empty() &&
               analysis::comfort_possible(rate_, static_cast<std::size_t>(samples));
@@ -68,7 +68,6 @@ class Comfort final : public RunObserver {
   bool moves(const Model::FloorPoint& p, int c) const { return m_.bodies[static_cast<std::size_t>(p.body)].index[c] >= 0; }
   const Model& m_;
   double rate_;
-  long samples_;
   bool active_ = false;
   std::string note_;
   std::vector<std::array<std::vector<double>, 3>> floor_a_;
