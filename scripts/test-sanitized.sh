@@ -22,7 +22,7 @@ long='^(FaultRegression[A-Za-z]*|KinematicContactAngle/FaultRegression|Variants/
 # closed forms, a roller model's defect force),
 long+='|^Stability\.(NonlinearCriticalSpeedBelowTheLinearOne|RunSummaryFlagsHunting|SimulationAgreesWithTheLinearCriticalSpeed|CrhLikePresetSettlesAt350)$'
 long+='|^Full3d\.(LeftRightSymmetry|UndampedWithoutCreepConservesEnergy|SteadyCurvingForceBalance|RigidBogieWavelengthWithCreepRatio|KlingelWavelengthOfAFreeWheelset|RunsShareTheirContactTables|LockedLaterallyIsTheVerticalModel)$'
-long+='|^(Curves\.TransitionRunSettlesOnTheSteadyCurvingState|Presets\.RunInTheVerticalModelWithTheFaultyBearing|Energy\.UndampedModelConservesTotalEnergy)$'
+long+='|^(Faults\.EachLineInItsOwnBoxAsInItsRunAlone|Curves\.TransitionRunSettlesOnTheSteadyCurvingState|Presets\.RunInTheVerticalModelWithTheFaultyBearing|Energy\.UndampedModelConservesTotalEnergy)$'
 long+='|^(RunningSafety\.(CountsContactsBeyondTheTables|CentredCarIsSafe)|PaperDefectChannels\..*|RollerDefectChannels\..*)$'
 # the track generator's statistics over 13 km records and the SciPy references (physics against an
 # independent integrator),

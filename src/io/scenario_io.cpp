@@ -663,7 +663,7 @@ void record_origins(const YamlNode& map, const std::string& prefix,
     const bool command_line = v.line == 0 && v.file().empty();  // a --set value
     out[key] = command_line ? KeyOrigin{} : KeyOrigin{map.keys[i].file(), map.keys[i].line};
     if (map.items[i].is_map()) record_origins(map.items[i], key + ".", out);
-    if (map.items[i].kind == YamlNode::Kind::sequence)  // a list of maps (faults): its items as key.N
+    if (key == "faults" && map.items[i].kind == YamlNode::Kind::sequence)  // its defects as faults.N
       for (std::size_t j = 0; j < map.items[i].items.size(); ++j) {
         const YamlNode& item = map.items[i].items[j];
         const std::string at = key + "." + std::to_string(j + 1);
