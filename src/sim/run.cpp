@@ -43,7 +43,7 @@ Run::Run(const Simulation& sim, SampleSink& sink, RunControl control)
   t_end_ = static_cast<double>(n_samples_ - 1) / rate_;
   ydot_.resize(m.state_size());
   values_.resize(sim.channels().size());
-  observers_ = make_run_observers(sim, sink, n_samples_);
+  observers_ = make_run_observers(sim, n_samples_);
   // The floor points' frame, when something reads it.
   floor_frame_ = !m.floor_points.empty() &&
                  (std::any_of(observers_.begin(), observers_.end(), [](const auto& o) { return o->needs_floor_frame(); }) ||

@@ -3,7 +3,7 @@
 
 namespace hstdyn {
 
-std::vector<std::unique_ptr<RunObserver>> make_run_observers(const Simulation& sim, SampleSink& /*sink*/, long samples) {
+std::vector<std::unique_ptr<RunObserver>> make_run_observers(const Simulation& sim, long samples) {
   std::vector<std::unique_ptr<RunObserver>> v;
   v.push_back(observers::contact_losses(sim, samples));
   v.push_back(observers::instability(sim, samples));

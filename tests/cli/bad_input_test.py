@@ -1408,7 +1408,7 @@ def sweep_file_cases():
     refused("merge: a run's time series missing", [remove(run_file("s0", 2, "timeseries.npy"))], None, None, None,
             [r"'timeseries.npy', which its marker lists, is missing"], args=merge, sweeps=("s0", "s1"))
     refused("merge: a plan naming a run outside the sweep",
-            [rewrite(os.path.join(s, "plan.jsonl"), line(3, setting("id", "../../../tmp/x"))) for s in ("s0", "s1")],
+            [rewrite(os.path.join(s, "plan.jsonl"), line(3, setting("id", "../../../outside/x"))) for s in ("s0", "s1")],
             "s1/plan.jsonl", 3, "id", [r"16 hexadecimal digits"], args=merge, sweeps=("s0", "s1"))
     no_resume = r"^(?![\s\S]*--resume)"
     refused("merge: a shard not finished", [remove("s0/manifest.jsonl")], None, None, None,

@@ -43,7 +43,7 @@ class RunObserver {
 };
 
 /// The analyses every run keeps, in the order they finish: each in its own file, one line each here.
-std::vector<std::unique_ptr<RunObserver>> make_run_observers(const Simulation& sim, SampleSink& sink, long samples);
+std::vector<std::unique_ptr<RunObserver>> make_run_observers(const Simulation& sim, long samples);
 
 /// The integrator of the scenario's `solver` settings for `system`, from (t0, y0): CVODE's Adams or
 /// BDF method (docs/solver.md), with the system's tolerances by unit.
