@@ -82,17 +82,6 @@ void Butterworth::start(double level) {
   started_ = true;
 }
 
-double Butterworth::filter(double x) {
-  if (!started_) start(x);
-  for (Section& s : sections_) {
-    const double y = s.b0 * x + s.s1;
-    s.s1 = s.b1 * x - s.a1 * y + s.s2;
-    s.s2 = s.b2 * x - s.a2 * y;
-    x = y;
-  }
-  return x;
-}
-
 std::complex<double> Butterworth::response(double f) const {
   const std::complex<double> z1 = std::polar(1.0, -2 * std::numbers::pi * f / fs_);  // z⁻¹
   std::complex<double> h = 1;

@@ -193,6 +193,21 @@ void InstabilityAccumulator::resample(std::size_t m) {
   kept_[m] = v;
 }
 
+// resample(m) for a value whose taps all lie within the inputs still in the ring (no wrap at the
+// record's ends): the same products summed in the same order, over the ring's two runs, without an
+// index reduced per tap.
+void InstabilityAccumulator::resample_inside(std::size_t m) {
+  const std::size_t size = ring_.size(), first = m * d_ - h_, taps = taps_.size();
+  const std::size_t slot = first % size, run = std::min(taps, size - slot);
+  const double* t = taps_.data();
+  const double* x = ring_.data() + slot;
+  double v = 0;
+  for (std::size_t k = 0; k < run; ++k) v += t[k] * x[k];
+  x = ring_.data();
+  for (std::size_t k = run; k < taps; ++k) v += t[k] * x[k - run];
+  kept_[m] = v;
+}
+
 // Sample j: the first 2h + 1 of the record are kept apart for the wrap at its end.
 double InstabilityAccumulator::input(std::size_t j) const {
   return j < head_.size() ? head_[j] : ring_[j % ring_.size()];
@@ -210,7 +225,7 @@ void InstabilityAccumulator::add(double a) {
   // Every value whose taps the inputs now reach; those that reach before the start wait for the end.
   while (next_ * d_ + h_ < n_) {
     kept_.push_back(0);
-    if (next_ * d_ >= h_) resample(next_);
+    if (next_ * d_ >= h_) resample_inside(next_);
     ++next_;
   }
 }

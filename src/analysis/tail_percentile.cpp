@@ -19,16 +19,12 @@ TailPercentile::TailPercentile(double p, std::size_t at_most)
   if (!(p > 0 && p < 1)) throw std::invalid_argument("TailPercentile: p must lie in (0, 1)");
 }
 
-void TailPercentile::add(double x) {
-  if (n_ == at_most_) throw std::logic_error("TailPercentile: more values than it was told of");
-  ++n_;
-  const double v = upper_ ? x : -x;
-  if (kept_.size() < capacity_) {
-    kept_.push(v);
-  } else if (v > kept_.top()) {
-    kept_.pop();
-    kept_.push(v);
-  }
+void TailPercentile::too_many() { throw std::logic_error("TailPercentile: more values than it was told of"); }
+
+// v belongs to the tail: taken in while there is room, else in place of the least extreme kept.
+void TailPercentile::keep(double v) {
+  if (kept_.size() >= capacity_) kept_.pop();
+  kept_.push(v);
 }
 
 double TailPercentile::value() const {

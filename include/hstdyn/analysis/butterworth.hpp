@@ -38,7 +38,16 @@ class Butterworth {
   /// Puts every section in the steady state of `level` held since −∞.
   void start(double level);
   /// The next output for the next input (the first, unless start() was called, sets the level).
-  double filter(double x);
+  double filter(double x) {
+    if (!started_) start(x);
+    for (Section& s : sections_) {
+      const double y = s.b0 * x + s.s1;
+      s.s1 = s.b1 * x - s.a1 * y + s.s2;
+      s.s2 = s.b2 * x - s.a2 * y;
+      x = y;
+    }
+    return x;
+  }
   /// The frequency response at f (Hz) from the sections' coefficients: Π_k H_k(e^{i 2π f/fs}).
   std::complex<double> response(double f) const;
 

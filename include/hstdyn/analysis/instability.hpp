@@ -70,6 +70,7 @@ class InstabilityAccumulator {
  private:
   double input(std::size_t j) const;
   void resample(std::size_t m);
+  void resample_inside(std::size_t m);
   double fs_, speed_, limit_;
   std::size_t d_ = 1, h_ = 0;  // the step D, the taps' half length
   std::vector<double> taps_;   // 2h + 1, centred

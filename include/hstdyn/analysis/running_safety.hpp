@@ -66,6 +66,7 @@ class SlidingMeanMax {
   std::vector<double> x_;
   std::vector<char> valid_;
   std::size_t seen_ = 0, n_ = 0;
+  std::size_t slot_ = 0, phase_ = 0;  // seen_ % window_; windows evaluated since the last sampled one, % every_
   double sum_ = 0;
   SlidingMax r_;
 };

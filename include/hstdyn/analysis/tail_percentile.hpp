@@ -20,13 +20,21 @@ class TailPercentile {
   /// @param p        the percentile as a fraction, in (0, 1)
   /// @param at_most  the most values add() will see
   TailPercentile(double p, std::size_t at_most);
-  void add(double x);
+  void add(double x) {
+    if (n_ == at_most_) too_many();
+    ++n_;
+    const double v = upper_ ? x : -x;
+    // Most values lie inside the tail's bound: one comparison, inline.
+    if (kept_.size() < capacity_ || v > kept_.top()) keep(v);
+  }
   std::size_t count() const { return n_; }
   /// The percentile of the values fed; NaN for none.
   double value() const;
 
  private:
   static std::size_t tail(double p, std::size_t n);
+  [[noreturn]] static void too_many();
+  void keep(double v);
   double p_;
   bool upper_;
   std::size_t capacity_, at_most_, n_ = 0;
