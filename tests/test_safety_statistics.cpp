@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -172,6 +173,56 @@ TEST(SafetyStatistics, UnloadingRate) {
   EXPECT_GT(u.max, 0.3 * g1 - 0.2 * g60 - 1e-6);
   EXPECT_LT(u.max, 0.3 * g1 + 0.2 * g60 + 1e-6);
   EXPECT_LE(u.p9985, u.max);
+}
+
+TEST(SafetyStatistics, WheelsFilteredOnceGiveWhatEachAccumulatorGives) {
+  // Four wheels as two wheelsets, listed out of order ((2, 0) and (1, 3)), with forces of different
+  // sines and an arc entered at 1.5 s: the shared low pass must give each wheel's statistics and each
+  // wheelset's unloading rate bit for bit as a WheelForceAccumulator per wheel and an
+  // UnloadingRateAccumulator per wheelset filtering their own copies. Twice: a record longer than the
+  // filters' start (50 ms) and one shorter, filtered at the end.
+  const double fs = 2000, V = 50;
+  for (const std::size_t n : {std::size_t{6000}, std::size_t{60}}) {
+    const std::vector<std::pair<std::size_t, std::size_t>> pairs{{2, 0}, {1, 3}};
+    LowPassedWheelForces shared(4, pairs, fs, V, n);
+    std::vector<WheelForceAccumulator> wheels(4, WheelForceAccumulator(fs, V, n));
+    std::vector<UnloadingRateAccumulator> sets(2, UnloadingRateAccumulator(fs, n));
+    double Y[4], Q[4];
+    char arc[4];
+    for (std::size_t j = 0; j < n; ++j) {
+      const double t = static_cast<double>(j) / fs;
+      for (std::size_t w = 0; w < 4; ++w) {
+        const double k = static_cast<double>(w + 1);
+        Q[w] = 70e3 + 8e3 * std::sin(2 * kPi * 1.3 * k * t) + 3e3 * std::sin(2 * kPi * 45 * t + k);
+        Y[w] = 5e3 * std::cos(2 * kPi * 0.7 * k * t) - 1e3 * k;
+        arc[w] = t + 0.1 * k >= 1.5;
+        wheels[w].add(Y[w], Q[w], arc[w] != 0);
+      }
+      for (std::size_t s = 0; s < 2; ++s) sets[s].add(Q[pairs[s].first], Q[pairs[s].second]);
+      shared.add(Y, Q, arc);
+    }
+    shared.finish();
+    for (std::size_t w = 0; w < 4; ++w) {
+      const WheelForces a = shared.wheel(w), b = wheels[w].result();
+      EXPECT_EQ(a.q_p9985, b.q_p9985) << n << " " << w;
+      EXPECT_EQ(a.q_max, b.q_max) << n << " " << w;
+      EXPECT_EQ(a.arc_values, b.arc_values) << n << " " << w;
+      if (n > 1000) {
+        EXPECT_GT(a.arc_values, 0u);
+        EXPECT_EQ(a.y_qst, b.y_qst) << w;
+        EXPECT_EQ(a.q_qst, b.q_qst) << w;
+      }
+    }
+    for (std::size_t s = 0; s < 2; ++s) {
+      const UnloadingRate a = shared.wheelset(s), b = sets[s].result();
+      EXPECT_EQ(a.max, b.max) << n << " " << s;
+      EXPECT_EQ(a.at, b.at) << n << " " << s;
+      EXPECT_EQ(a.p9985, b.p9985) << n << " " << s;
+      if (n > 1000) {
+        EXPECT_GT(a.max, 0.05);  // the wheels' sines apart: not a trivial rate
+      }
+    }
+  }
 }
 
 TEST(SafetyStatistics, FiltersStartOnTheFirstPeriodsMeanNotOneInstant) {

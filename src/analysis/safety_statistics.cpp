@@ -34,30 +34,18 @@ double median(std::vector<double> v) {
   return a + (h - static_cast<double>(lo)) * (b - a);
 }
 
-WheelForceAccumulator::WheelForceAccumulator(double fs, double speed, std::size_t samples)
-    : filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)),
-      prime_(prime(fs, kForceLowPassHz)),
-      q_(kUpper, at_least_one(samples)),
+WheelForceStatistics::WheelForceStatistics(double fs, double speed, std::size_t samples)
+    : q_(kUpper, at_least_one(samples)),
       every_(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kQuasiStaticSpacing / speed * fs)))) {}
 
-void WheelForceAccumulator::add(double Y, double Q, bool on_arc) {
-  if (added_++ < prime_) arc_.push_back(on_arc);
-  on_arc_ = on_arc;
-  const double yq[2] = {Y, Q};
-  filters_.add(yq, [this](const double* v) { take(v); });
-}
-
-void WheelForceAccumulator::take(const double* yq) {
-  const double y = yq[0], q = yq[1];
-  const bool on_arc = i_ < arc_.size() ? arc_[i_] != 0 : on_arc_;
+void WheelForceStatistics::take(double y, double q, bool on_arc) {
   q_.add(q);
   q_max_ = std::max(q_max_, q);
   if (on_arc && i_ % every_ == 0) y_arc_.push_back(y), q_arc_.push_back(q);
   ++i_;
 }
 
-WheelForces WheelForceAccumulator::result() {
-  filters_.flush([this](const double* v) { take(v); });
+WheelForces WheelForceStatistics::result() const {
   WheelForces r;
   if (i_ == 0) return r;
   r.q_p9985 = q_.value();
@@ -68,31 +56,90 @@ WheelForces WheelForceAccumulator::result() {
   return r;
 }
 
+WheelForceAccumulator::WheelForceAccumulator(double fs, double speed, std::size_t samples)
+    : filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)), prime_(prime(fs, kForceLowPassHz)),
+      stats_(fs, speed, samples) {}
+
+void WheelForceAccumulator::add(double Y, double Q, bool on_arc) {
+  if (added_++ < prime_) arc_.push_back(on_arc);
+  on_arc_ = on_arc;
+  const double yq[2] = {Y, Q};
+  filters_.add(yq, [this](const double* v) {
+    // The held-back samples' flags, then the sample's own.
+    stats_.take(v[0], v[1], taken_ < arc_.size() ? arc_[taken_] != 0 : on_arc_);
+    ++taken_;
+  });
+}
+
+WheelForces WheelForceAccumulator::result() {
+  filters_.flush([this](const double* v) {
+    stats_.take(v[0], v[1], taken_ < arc_.size() ? arc_[taken_] != 0 : on_arc_);
+    ++taken_;
+  });
+  return stats_.result();
+}
+
 double unloading_rate(double Q_left, double Q_right) {
   const double l = std::max(Q_left, 0.0), r = std::max(Q_right, 0.0);
   return l + r > 0 ? std::abs(l - r) / (l + r) : 1.0;
 }
 
-UnloadingRateAccumulator::UnloadingRateAccumulator(double fs, std::size_t samples)
-    : fs_(fs), filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)), p_(kUpper, at_least_one(samples)) {}
+UnloadingRateStatistics::UnloadingRateStatistics(double fs, std::size_t samples)
+    : fs_(fs), p_(kUpper, at_least_one(samples)) {}
 
-void UnloadingRateAccumulator::add(double Q_left, double Q_right) {
-  const double q[2] = {Q_left, Q_right};
-  filters_.add(q, [this](const double* v) { take(v); });
-}
-
-void UnloadingRateAccumulator::take(const double* q) {
-  const double rate = unloading_rate(q[0], q[1]);
+void UnloadingRateStatistics::take(double q_left, double q_right) {
+  const double rate = unloading_rate(q_left, q_right);
   p_.add(rate);
   if (i_ == 0 || rate > r_.max) r_.max = rate, r_.at = static_cast<double>(i_) / fs_;
   ++i_;
 }
 
-UnloadingRate UnloadingRateAccumulator::result() {
-  filters_.flush([this](const double* v) { take(v); });
+UnloadingRate UnloadingRateStatistics::result() const {
   UnloadingRate r = r_;
   r.p9985 = p_.value();
   return r;
+}
+
+UnloadingRateAccumulator::UnloadingRateAccumulator(double fs, std::size_t samples)
+    : filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)), stats_(fs, samples) {}
+
+void UnloadingRateAccumulator::add(double Q_left, double Q_right) {
+  const double q[2] = {Q_left, Q_right};
+  filters_.add(q, [this](const double* v) { stats_.take(v[0], v[1]); });
+}
+
+UnloadingRate UnloadingRateAccumulator::result() {
+  filters_.flush([this](const double* v) { stats_.take(v[0], v[1]); });
+  return stats_.result();
+}
+
+LowPassedWheelForces::LowPassedWheelForces(std::size_t wheels, std::vector<std::pair<std::size_t, std::size_t>> pairs,
+                                           double fs, double speed, std::size_t samples)
+    : k_(wheels),
+      pairs_(std::move(pairs)),
+      filters_(low_passes(2 * wheels, fs), prime(fs, kForceLowPassHz)),
+      prime_(prime(fs, kForceLowPassHz)),
+      on_arc_(wheels),
+      yq_(2 * wheels),
+      wheels_(wheels, WheelForceStatistics(fs, speed, samples)),
+      sets_(pairs_.size(), UnloadingRateStatistics(fs, samples)) {}
+
+void LowPassedWheelForces::add(const double* Y, const double* Q, const char* on_arc) {
+  if (added_++ < prime_) arc_.insert(arc_.end(), on_arc, on_arc + k_);
+  for (std::size_t w = 0; w < k_; ++w) yq_[2 * w] = Y[w], yq_[2 * w + 1] = Q[w], on_arc_[w] = on_arc[w];
+  filters_.add(yq_.data(), [this](const double* v) { take(v); });
+}
+
+void LowPassedWheelForces::finish() {
+  filters_.flush([this](const double* v) { take(v); });
+}
+
+void LowPassedWheelForces::take(const double* yq) {
+  // The held-back samples' flags, then the sample's own.
+  const char* arc = taken_ * k_ < arc_.size() ? arc_.data() + taken_ * k_ : on_arc_.data();
+  for (std::size_t w = 0; w < k_; ++w) wheels_[w].take(yq[2 * w], yq[2 * w + 1], arc[w] != 0);
+  for (std::size_t s = 0; s < pairs_.size(); ++s) sets_[s].take(yq[2 * pairs_[s].first + 1], yq[2 * pairs_[s].second + 1]);
+  ++taken_;
 }
 
 BandAccelerationAccumulator::BandAccelerationAccumulator(double fs, std::size_t samples)

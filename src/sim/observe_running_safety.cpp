@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "hstdyn/analysis/running_safety.hpp"
 #include "hstdyn/analysis/safety_statistics.hpp"
@@ -25,14 +26,15 @@ class RunningSafety final : public RunObserver {
     const std::vector<double>& load0 = sim_.statics().wheel_load;
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       wheel_.emplace_back(load0[w], rate, m_.speed, n);
-      forces_.emplace_back(rate, m_.speed, n);
       x_.push_back(m_.bodies[static_cast<std::size_t>(wheels_[w]->wheelset())].position.x());
     }
-    for (const auto& [a, b] : detail::wheelset_pairs(wheels_))
-      wheelsets_.push_back({a, b, analysis::WheelsetSafetyAccumulator(rate, m_.speed, n),
-                            analysis::UnloadingRateAccumulator(rate, n)});
+    const auto pairs = detail::wheelset_pairs(wheels_);
+    for (const auto& [a, b] : pairs) wheelsets_.push_back({a, b, analysis::WheelsetSafetyAccumulator(rate, m_.speed, n)});
+    // The wheels' forces low-passed once, for their own statistics and their wheelsets' unloading rates.
+    forces_.emplace(wheels_.size(), pairs, rate, m_.speed, n);
     y_.resize(wheels_.size());
     q_.resize(wheels_.size());
+    arc_.resize(wheels_.size());
     // EN 14363's ÿ*, z̈*: on the car body's floor above each bogie centre (its floor points but the
     // centre's), along the axes the car body moves.
     for (std::size_t p = 0; p < m_.floor_points.size(); ++p) {
@@ -50,13 +52,11 @@ class RunningSafety final : public RunObserver {
       y_[w] = wheels_[w]->outward_lateral(s.data);
       q_[w] = wheels_[w]->load(s.data);
       wheel_[w].add(y_[w], q_[w]);
-      forces_[w].add(y_[w], q_[w], on_arc(x_[w] + m_.speed * s.t));
+      arc_[w] = on_arc(x_[w] + m_.speed * s.t);
       outside = outside || wheels_[w]->outside_tables(s.data);
     }
-    for (Wheelset& ws : wheelsets_) {
-      ws.safety.add(y_[ws.left], y_[ws.right]);
-      ws.unloading.add(q_[ws.left], q_[ws.right]);
-    }
+    if (forces_) forces_->add(y_.data(), q_.data(), arc_.data());
+    for (Wheelset& ws : wheelsets_) ws.safety.add(y_[ws.left], y_[ws.right]);
     for (BodyAxis& b : body_)
       b.band.add(m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis));
     if (outside) ++outside_;
@@ -71,9 +71,10 @@ class RunningSafety final : public RunObserver {
     const double friction = sim_.scenario().contact.friction;
     const double nadal = flange_angle > 0 ? analysis::nadal_limit(flange_angle, friction) : 0;
     SummaryValue wheels = SummaryValue::array(), sets = SummaryValue::array();
+    forces_->finish();
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       const analysis::WheelSafety s = wheel_[w].result();
-      const analysis::WheelForces f = forces_[w].result();
+      const analysis::WheelForces f = forces_->wheel(w);
       wheels.push(SummaryValue::object({{"wheel", wheels_[w]->name()},
                                         {"max_yq_2m", s.max_yq_2m},
                                         {"yq_2m_p99_85", finite_or_null(s.yq_2m_p9985)},
@@ -87,9 +88,10 @@ class RunningSafety final : public RunObserver {
                                         {"qst_values", static_cast<long>(f.arc_values)}}));
     }
     const std::vector<double>& load0 = sim_.statics().wheel_load;
-    for (Wheelset& ws : wheelsets_) {
+    for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+      const Wheelset& ws = wheelsets_[k];
       const analysis::WheelsetSafety s = ws.safety.result();
-      const analysis::UnloadingRate u = ws.unloading.result();
+      const analysis::UnloadingRate u = forces_->wheelset(k);
       sets.push(SummaryValue::object(
           {{"wheelset", m_.bodies[static_cast<std::size_t>(wheels_[ws.left]->wheelset())].name},
            {"max_track_shift_force_2m_N", s.max_track_shift_2m},
@@ -133,7 +135,6 @@ class RunningSafety final : public RunObserver {
   struct Wheelset {
     std::size_t left, right;  // indices into wheels_
     analysis::WheelsetSafetyAccumulator safety;
-    analysis::UnloadingRateAccumulator unloading;
   };
   struct BodyAxis {
     std::size_t point;  // into m_.floor_points
@@ -151,11 +152,12 @@ class RunningSafety final : public RunObserver {
   const Model& m_;
   std::vector<const SpatialWheelRail*> wheels_;
   std::vector<analysis::WheelSafetyAccumulator> wheel_;
-  std::vector<analysis::WheelForceAccumulator> forces_;
+  std::optional<analysis::LowPassedWheelForces> forces_;  // every wheel's 20 Hz forces, once
   std::vector<double> x_;  // each wheel's nominal position along the track at t = 0, m
   std::vector<Wheelset> wheelsets_;
   std::vector<BodyAxis> body_;
   std::vector<double> y_, q_;  // this sample's outward lateral and vertical forces
+  std::vector<char> arc_;      // and whether each wheel is on the arc
   long outside_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "hstdyn/analysis/butterworth.hpp"
@@ -90,6 +91,23 @@ struct WheelForces {
   std::size_t arc_values = 0;                                 ///< the values the medians took
 };
 
+/// The statistics of one wheel's low-passed forces, fed the filtered values in order.
+class WheelForceStatistics {
+ public:
+  /// samples: the record's length (the percentile's tail); speed in m/s for the 0.5 m spacing.
+  WheelForceStatistics(double fs, double speed, std::size_t samples);
+  /// Low-passed Y and Q (N) of one sample, and whether the wheel was on a curve's arc then.
+  void take(double y, double q, bool on_arc);
+  WheelForces result() const;
+
+ private:
+  TailPercentile q_;
+  double q_max_ = -std::numeric_limits<double>::infinity();
+  std::size_t every_, i_ = 0;
+  std::vector<double> y_arc_, q_arc_;
+};
+
+/// One wheel's Y and Q low-passed and their statistics.
 class WheelForceAccumulator {
  public:
   /// samples: the record's length (the percentile's tail); speed in m/s for the 0.5 m spacing.
@@ -99,15 +117,11 @@ class WheelForceAccumulator {
   WheelForces result();
 
  private:
-  void take(const double* yq);
   PrimedFilters filters_;  // Y, Q
-  std::size_t prime_, added_ = 0;
+  std::size_t prime_, added_ = 0, taken_ = 0;
   std::vector<char> arc_;  // whether each held-back sample is on the arc
   bool on_arc_ = false;    // the sample being added
-  TailPercentile q_;
-  double q_max_ = -std::numeric_limits<double>::infinity();
-  std::size_t every_, i_ = 0;
-  std::vector<double> y_arc_, q_arc_;
+  WheelForceStatistics stats_;
 };
 
 struct UnloadingRate {
@@ -116,6 +130,22 @@ struct UnloadingRate {
   double p9985 = std::numeric_limits<double>::quiet_NaN();  ///< 99.85 % percentile (NaN: no sample)
 };
 
+/// The statistics of a wheelset's unloading rate, fed its wheels' low-passed forces in order.
+class UnloadingRateStatistics {
+ public:
+  UnloadingRateStatistics(double fs, std::size_t samples);
+  /// The left and right wheels' low-passed Q (N).
+  void take(double q_left, double q_right);
+  UnloadingRate result() const;
+
+ private:
+  double fs_;
+  TailPercentile p_;
+  UnloadingRate r_;
+  std::size_t i_ = 0;
+};
+
+/// A wheelset's two wheels' Q low-passed and the statistics of their unloading rate.
 class UnloadingRateAccumulator {
  public:
   UnloadingRateAccumulator(double fs, std::size_t samples);
@@ -124,12 +154,37 @@ class UnloadingRateAccumulator {
   UnloadingRate result();
 
  private:
-  void take(const double* q);
-  double fs_;
   PrimedFilters filters_;  // left, right
-  TailPercentile p_;
-  UnloadingRate r_;
-  std::size_t i_ = 0;
+  UnloadingRateStatistics stats_;
+};
+
+/// Every wheel's Y and Q low-passed once, for both the wheel's statistics (WheelForceAccumulator's)
+/// and its wheelset's unloading rate (UnloadingRateAccumulator's), which read the same filtered Q:
+/// the same bits as one accumulator of each kind per wheel and per wheelset, with the wheelsets'
+/// filters spared.
+class LowPassedWheelForces {
+ public:
+  /// pairs: each wheelset's (left, right) wheels, indices into the `wheels` ones.
+  LowPassedWheelForces(std::size_t wheels, std::vector<std::pair<std::size_t, std::size_t>> pairs, double fs,
+                       double speed, std::size_t samples);
+  /// One sample's Y, Q (N) and on-the-arc flag of every wheel, in the wheels' order.
+  void add(const double* Y, const double* Q, const char* on_arc);
+  /// Filters what is held back; then wheel() and wheelset() give the results.
+  void finish();
+  WheelForces wheel(std::size_t w) const { return wheels_[w].result(); }
+  UnloadingRate wheelset(std::size_t k) const { return sets_[k].result(); }
+
+ private:
+  void take(const double* yq);
+  std::size_t k_;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  PrimedFilters filters_;  // Y, Q of wheel 0, then of wheel 1, …
+  std::size_t prime_, added_ = 0, taken_ = 0;
+  std::vector<char> arc_;     // the held-back samples' flags, wheel after wheel
+  std::vector<char> on_arc_;  // the sample being added: its flags
+  std::vector<double> yq_;    // and its forces, as the filters take them
+  std::vector<WheelForceStatistics> wheels_;
+  std::vector<UnloadingRateStatistics> sets_;
 };
 
 /// ΔQ/Q̄ of one sample's forces (N), each taken as 0 where negative.
