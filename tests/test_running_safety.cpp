@@ -61,11 +61,18 @@ TEST(RunningSafety, SlidingMeanStreamedMatchesEveryWindowSummed) {
       if (n > 0 && (!brute.found || sum / static_cast<double>(n) > brute.value))
         brute = {sum / static_cast<double>(n), start, true};
     }
-    SlidingMeanMax streamed(window);
-    for (std::size_t i = 0; i < x.size(); ++i) streamed.add(x[i], valid[i]);
+    SlidingMeanMax streamed(window), negated(window);
+    for (std::size_t i = 0; i < x.size(); ++i) streamed.add(x[i], valid[i]), negated.add(-x[i], valid[i]);
     ASSERT_TRUE(streamed.result().found) << window;
     EXPECT_EQ(streamed.result().at, brute.at) << window;
     EXPECT_NEAR(streamed.result().value, brute.value, 1e-12) << window;
+    // The lowest mean: the largest of −x's, negated, to the bit and at the same window.
+    ASSERT_TRUE(streamed.lowest().found) << window;
+    EXPECT_EQ(streamed.lowest().value, -negated.result().value) << window;
+    EXPECT_EQ(streamed.lowest().at, negated.result().at) << window;
+    if (window < x.size()) {
+      EXPECT_LT(streamed.lowest().value, streamed.result().value) << window;  // windows apart
+    }
   }
   SlidingMeanMax longer(501);
   for (double v : x) longer.add(v);

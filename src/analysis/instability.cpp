@@ -220,7 +220,8 @@ void InstabilityAccumulator::add(double a) {
     return;
   }
   if (head_.size() < 2 * h_ + 1) head_.push_back(a);
-  ring_[n_ % ring_.size()] = a;
+  ring_[slot_] = a;
+  if (++slot_ == ring_.size()) slot_ = 0;  // n_ % the ring's size, kept as a count
   ++n_;
   // Every value whose taps the inputs now reach; those that reach before the start wait for the end.
   while (next_ * d_ + h_ < n_) {

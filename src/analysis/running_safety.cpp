@@ -41,6 +41,7 @@ void SlidingMeanMax::evaluate(std::size_t start) {
   if (n_ == 0) return;
   const double mean = sum_ / static_cast<double>(n_);
   if (!r_.found || mean > r_.value) r_.value = mean, r_.at = start, r_.found = true;
+  if (!low_.found || mean < low_.value) low_.value = mean, low_.at = start, low_.found = true;
   if (sampled)
     for (TailPercentile& t : tails_) t.add(mean);
 }
@@ -96,7 +97,7 @@ WheelSafety wheel_safety(std::span<const double> Y, std::span<const double> Q, d
 }
 
 WheelsetSafetyAccumulator::WheelsetSafetyAccumulator(double fs, double speed, std::size_t samples)
-    : fs_(fs), plus_(window_samples(fs, speed)), minus_(window_samples(fs, speed)) {
+    : fs_(fs), plus_(window_samples(fs, speed)) {
   const std::size_t every = spacing_samples(fs, speed), means = sampled_windows(samples, window_samples(fs, speed), every);
   if (means > 0) plus_.sample_means(every, {TailPercentile(kUpper, means), TailPercentile(kLower, means)});
 }
@@ -105,11 +106,12 @@ void WheelsetSafetyAccumulator::add(double Y_left, double Y_right) {
   // ΣY to the left is Y_left (outward = +y) minus Y_right (outward = −y); both signs count.
   const double plus = Y_left - Y_right;
   plus_.add(plus);
-  minus_.add(-plus);
 }
 
 WheelsetSafety WheelsetSafetyAccumulator::result() const {
-  const SlidingMax &a = plus_.result(), &b = minus_.result();
+  const SlidingMax& a = plus_.result();
+  SlidingMax b = plus_.lowest();  // the largest mean of −ΣY
+  b.value = -b.value;
   const SlidingMax& m = b.found && (!a.found || b.value > a.value) ? b : a;
   const auto& t = plus_.tails();
   const double p = t.size() == 2 ? std::max(std::abs(t[0].value()), std::abs(t[1].value())) : std::nan("");

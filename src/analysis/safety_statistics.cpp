@@ -41,7 +41,8 @@ WheelForceStatistics::WheelForceStatistics(double fs, double speed, std::size_t 
 void WheelForceStatistics::take(double y, double q, bool on_arc) {
   q_.add(q);
   q_max_ = std::max(q_max_, q);
-  if (on_arc && i_ % every_ == 0) y_arc_.push_back(y), q_arc_.push_back(q);
+  if (on_arc && phase_ == 0) y_arc_.push_back(y), q_arc_.push_back(q);
+  if (++phase_ == every_) phase_ = 0;  // i_ % every_, kept as a count
   ++i_;
 }
 

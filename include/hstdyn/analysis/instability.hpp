@@ -76,7 +76,7 @@ class InstabilityAccumulator {
   std::vector<double> taps_;   // 2h + 1, centred
   std::vector<double> head_;   // the first 2h + 1 inputs
   std::vector<double> ring_;   // the last inputs, sample j at j % size
-  std::size_t n_ = 0, next_ = 0;
+  std::size_t n_ = 0, next_ = 0, slot_ = 0;  // slot_: where input n_ goes in the ring
   std::vector<double> kept_;   // ÿ⁺ at fs'
   bool finished_ = false;
 };

@@ -57,6 +57,9 @@ class SlidingMeanMax {
   void add(double x, bool valid = true);
   /// The maximum over the windows completed so far.
   const SlidingMax& result() const { return r_; }
+  /// The minimum likewise (its first window, as the maximum's): −(the maximum of −x's means), to
+  /// the bit, the sums of −x being the negated sums of x.
+  const SlidingMax& lowest() const { return low_; }
   const std::vector<TailPercentile>& tails() const { return tails_; }
 
  private:
@@ -68,7 +71,7 @@ class SlidingMeanMax {
   std::size_t seen_ = 0, n_ = 0;
   std::size_t slot_ = 0, phase_ = 0;  // seen_ % window_; windows evaluated since the last sampled one, % every_
   double sum_ = 0;
-  SlidingMax r_;
+  SlidingMax r_, low_;
 };
 
 /// The windows of `window` samples, started every `every`, in a record of n samples.
@@ -119,7 +122,7 @@ class WheelsetSafetyAccumulator {
 
  private:
   double fs_;
-  SlidingMeanMax plus_, minus_;
+  SlidingMeanMax plus_;  // ΣY to the left; its lowest mean the largest to the right
 };
 
 }  // namespace hstdyn::analysis

@@ -103,7 +103,7 @@ class WheelForceStatistics {
  private:
   TailPercentile q_;
   double q_max_ = -std::numeric_limits<double>::infinity();
-  std::size_t every_, i_ = 0;
+  std::size_t every_, i_ = 0, phase_ = 0;
   std::vector<double> y_arc_, q_arc_;
 };
 
