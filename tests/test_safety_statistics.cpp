@@ -79,6 +79,40 @@ TEST(Butterworth, FiltersSinesByItsGainAndStartsSteady) {
   EXPECT_EQ(all.filter(-1.5), -1.5);
 }
 
+TEST(Butterworth, BankRunsEachChannelAsItsOwnFilter) {
+  // Channels of different signals and start levels through one bank: every output the bits its own
+  // Butterworth gives, for the low pass, the band pass and a low pass that passes all (no sections),
+  // with the outputs written over the inputs too.
+  const double fs = 2000;
+  const std::size_t k = 5;
+  for (const Butterworth& design : {Butterworth::low_pass(4, 20, fs), Butterworth::band_pass(4, 0.4, 10, fs),
+                                    Butterworth::low_pass(4, 1500, fs)}) {
+    ButterworthBank bank(design, k);
+    std::vector<Butterworth> own(k, design);
+    for (std::size_t c = 0; c < k; ++c) {
+      const double level = 1e3 * static_cast<double>(c) - 1.5e3;
+      bank.start(c, level);
+      own[c].start(level);
+    }
+    double x[k], y[k];
+    for (int j = 0; j < 3000; ++j) {
+      for (std::size_t c = 0; c < k; ++c)
+        x[c] = 1e3 * std::sin(2 * kPi * (3.0 + 7.0 * static_cast<double>(c)) * j / fs) + 100.0 * static_cast<double>(c);
+      if (j % 2 == 0) {
+        bank.filter(x, y);
+      } else {
+        bank.filter(x, x);
+        for (std::size_t c = 0; c < k; ++c) y[c] = x[c];
+      }
+      for (std::size_t c = 0; c < k; ++c) {
+        const double expected = own[c].filter(1e3 * std::sin(2 * kPi * (3.0 + 7.0 * static_cast<double>(c)) * j / fs) +
+                                              100.0 * static_cast<double>(c));
+        ASSERT_EQ(y[c], expected) << j << " " << c;
+      }
+    }
+  }
+}
+
 TEST(Butterworth, LowPassDelaysARampByItsGroupDelay) {
   // A ramp leaves a filter of unit gain at 0 Hz delayed by the group delay there: the analog
   // prototype's Σ_k 1/Q_k / ω_c (2 sin(π/8) + 2 sin(3π/8) = 2.6131 for n = 4), ω_c pre-warped to
@@ -250,13 +284,16 @@ TEST(SafetyStatistics, BandPassedAcceleration) {
   // G₂ cos(0.0015 π) to the second's amplitude.
   const double fs = 200;
   const std::size_t n = 24000;
-  BandAccelerationAccumulator acc(fs, n);
+  BandAccelerationAccumulator acc(fs, n), pair(fs, n, 2);
   double sum_sq = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const double t = static_cast<double>(j) / fs, w = t < 10 ? (1 - std::cos(kPi * t / 10)) / 2 : 1.0;
     const double s = w * std::sin(2 * kPi * 2 * t);
     sum_sq += s * s;
     acc.add(5 + s + 0.5 * std::sin(2 * kPi * 40 * t));
+    // Two channels of one bank: the same signal, and it times −2 (exact, as every step of a linear filter).
+    const double both[2] = {5 + s + 0.5 * std::sin(2 * kPi * 40 * t), -2 * (5 + s + 0.5 * std::sin(2 * kPi * 40 * t))};
+    pair.add(both);
   }
   const auto G = [&](double f) { return butterworth_high_pass_gain(4, 0.4, f, fs) * butterworth_low_pass_gain(4, 10, f, fs); };
   const double g2 = G(2), g40 = 0.5 * G(40);
@@ -266,6 +303,13 @@ TEST(SafetyStatistics, BandPassedAcceleration) {
   EXPECT_NEAR(a.rms, std::sqrt(g2 * g2 * sum_sq / static_cast<double>(n) + g40 * g40 / 2), 1e-3);
   EXPECT_NEAR(a.p9985, g2 * std::cos(0.0015 * kPi), g40 + 1e-3);
   EXPECT_NEAR(a.p0015, -g2 * std::cos(0.0015 * kPi), g40 + 1e-3);
+  const BandAcceleration b0 = pair.result(0), b1 = pair.result(1);
+  EXPECT_EQ(b0.p0015, a.p0015);
+  EXPECT_EQ(b0.p9985, a.p9985);
+  EXPECT_EQ(b0.rms, a.rms);
+  EXPECT_EQ(b1.p9985, -2 * a.p0015);
+  EXPECT_EQ(b1.p0015, -2 * a.p9985);
+  EXPECT_EQ(b1.rms, 2 * a.rms);
 }
 
 }  // namespace

@@ -82,6 +82,21 @@ void Butterworth::start(double level) {
   started_ = true;
 }
 
+ButterworthBank::ButterworthBank(const Butterworth& design, std::size_t channels)
+    : k_(channels), sections_(design.sections_), s1_(sections_.size() * channels), s2_(sections_.size() * channels) {}
+
+void ButterworthBank::start(std::size_t c, double level) {
+  // Butterworth::start's steps, on channel c's states.
+  double u = level;
+  for (std::size_t j = 0; j < sections_.size(); ++j) {
+    const Butterworth::Section& s = sections_[j];
+    const double g = (s.b0 + s.b1 + s.b2) / (1 + s.a1 + s.a2), y = g * u;
+    s2_[j * k_ + c] = s.b2 * u - s.a2 * y;
+    s1_[j * k_ + c] = s.b1 * u - s.a1 * y + s2_[j * k_ + c];
+    u = y;
+  }
+}
+
 std::complex<double> Butterworth::response(double f) const {
   const std::complex<double> z1 = std::polar(1.0, -2 * std::numbers::pi * f / fs_);  // z⁻¹
   std::complex<double> h = 1;

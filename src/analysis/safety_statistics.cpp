@@ -17,9 +17,7 @@ std::size_t prime(double fs, double edge) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fs / edge)));
 }
 
-std::vector<Butterworth> low_passes(std::size_t k, double fs) {
-  return std::vector<Butterworth>(k, Butterworth::low_pass(kSafetyFilterOrder, kForceLowPassHz, fs));
-}
+Butterworth low_pass(double fs) { return Butterworth::low_pass(kSafetyFilterOrder, kForceLowPassHz, fs); }
 
 }  // namespace
 
@@ -58,7 +56,7 @@ WheelForces WheelForceStatistics::result() const {
 }
 
 WheelForceAccumulator::WheelForceAccumulator(double fs, double speed, std::size_t samples)
-    : filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)), prime_(prime(fs, kForceLowPassHz)),
+    : filters_(low_pass(fs), 2, prime(fs, kForceLowPassHz)), prime_(prime(fs, kForceLowPassHz)),
       stats_(fs, speed, samples) {}
 
 void WheelForceAccumulator::add(double Y, double Q, bool on_arc) {
@@ -102,7 +100,7 @@ UnloadingRate UnloadingRateStatistics::result() const {
 }
 
 UnloadingRateAccumulator::UnloadingRateAccumulator(double fs, std::size_t samples)
-    : filters_(low_passes(2, fs), prime(fs, kForceLowPassHz)), stats_(fs, samples) {}
+    : filters_(low_pass(fs), 2, prime(fs, kForceLowPassHz)), stats_(fs, samples) {}
 
 void UnloadingRateAccumulator::add(double Q_left, double Q_right) {
   const double q[2] = {Q_left, Q_right};
@@ -118,7 +116,7 @@ LowPassedWheelForces::LowPassedWheelForces(std::size_t wheels, std::vector<std::
                                            double fs, double speed, std::size_t samples)
     : k_(wheels),
       pairs_(std::move(pairs)),
-      filters_(low_passes(2 * wheels, fs), prime(fs, kForceLowPassHz)),
+      filters_(low_pass(fs), 2 * wheels, prime(fs, kForceLowPassHz)),
       prime_(prime(fs, kForceLowPassHz)),
       on_arc_(wheels),
       yq_(2 * wheels),
@@ -143,29 +141,33 @@ void LowPassedWheelForces::take(const double* yq) {
   ++taken_;
 }
 
-BandAccelerationAccumulator::BandAccelerationAccumulator(double fs, std::size_t samples)
-    : band_({Butterworth::band_pass(kSafetyFilterOrder, kBodyBandLowHz, kBodyBandHighHz, fs)}, prime(fs, kBodyBandLowHz)),
-      lo_(kLower, at_least_one(samples)),
-      hi_(kUpper, at_least_one(samples)) {}
+BandAccelerationAccumulator::BandAccelerationAccumulator(double fs, std::size_t samples, std::size_t channels)
+    : band_(Butterworth::band_pass(kSafetyFilterOrder, kBodyBandLowHz, kBodyBandHighHz, fs), channels,
+            prime(fs, kBodyBandLowHz)),
+      lo_(channels, TailPercentile(kLower, at_least_one(samples))),
+      hi_(channels, TailPercentile(kUpper, at_least_one(samples))),
+      sum_sq_(channels, 0.0) {}
 
-void BandAccelerationAccumulator::add(double a) {
-  band_.add(&a, [this](const double* v) { take(*v); });
+void BandAccelerationAccumulator::add(const double* a) {
+  band_.add(a, [this](const double* v) { take(v); });
 }
 
-void BandAccelerationAccumulator::take(double b) {
-  lo_.add(b);
-  hi_.add(b);
-  sum_sq_ += b * b;
+void BandAccelerationAccumulator::take(const double* b) {
+  for (std::size_t c = 0; c < sum_sq_.size(); ++c) {
+    lo_[c].add(b[c]);
+    hi_[c].add(b[c]);
+    sum_sq_[c] += b[c] * b[c];
+  }
   ++n_;
 }
 
-BandAcceleration BandAccelerationAccumulator::result() {
-  band_.flush([this](const double* v) { take(*v); });
+BandAcceleration BandAccelerationAccumulator::result(std::size_t c) {
+  band_.flush([this](const double* v) { take(v); });
   BandAcceleration r;
   if (n_ == 0) return r;
-  r.p0015 = lo_.value();
-  r.p9985 = hi_.value();
-  r.rms = std::sqrt(sum_sq_ / static_cast<double>(n_));
+  r.p0015 = lo_[c].value();
+  r.p9985 = hi_[c].value();
+  r.rms = std::sqrt(sum_sq_[c] / static_cast<double>(n_));
   return r;
 }
 

@@ -42,8 +42,11 @@ class RunningSafety final : public RunObserver {
       if (fp.name.ends_with("centre")) continue;
       const Body& body = m_.bodies[static_cast<std::size_t>(fp.body)];
       for (const int c : {kY, kZ})
-        if (body.index[c] >= 0) body_.push_back({p, c, analysis::BandAccelerationAccumulator(rate, n)});
+        if (body.index[c] >= 0) body_.push_back({p, c});
     }
+    // One bank of band passes for them all.
+    if (!body_.empty()) band_.emplace(rate, n, body_.size());
+    a_.resize(body_.size());
   }
   bool needs_floor_frame() const override { return !body_.empty(); }
   void sample(const RunSample& s) override {
@@ -57,8 +60,11 @@ class RunningSafety final : public RunObserver {
     }
     if (forces_) forces_->add(y_.data(), q_.data(), arc_.data());
     for (Wheelset& ws : wheelsets_) ws.safety.add(y_[ws.left], y_[ws.right]);
-    for (BodyAxis& b : body_)
-      b.band.add(m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis));
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      const BodyAxis& b = body_[k];
+      a_[k] = m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis);
+    }
+    if (band_) band_->add(a_.data());
     if (outside) ++outside_;
   }
   // running_safety, for full3d's wheels: each wheel's and wheelset's largest 2 m sliding means
@@ -105,8 +111,9 @@ class RunningSafety final : public RunObserver {
            {"unloading_rate_limit_unverified", true}}));
     }
     SummaryValue body = SummaryValue::array();
-    for (BodyAxis& b : body_) {
-      const analysis::BandAcceleration a = b.band.result();
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      const BodyAxis& b = body_[k];
+      const analysis::BandAcceleration a = band_->result(k);
       body.push(SummaryValue::object({{"point", m_.floor_points[b.point].name},
                                       {"axis", b.axis == kY ? "y" : "z"},
                                       {"p0_15_m_s2", finite_or_null(a.p0015)},
@@ -139,7 +146,6 @@ class RunningSafety final : public RunObserver {
   struct BodyAxis {
     std::size_t point;  // into m_.floor_points
     int axis;           // kY or kZ
-    analysis::BandAccelerationAccumulator band;
   };
   static SummaryValue finite_or_null(double v) { return std::isfinite(v) ? SummaryValue(v) : SummaryValue(); }
   // Whether track position s (m) lies on the curve's arc (all of it with steady curving).
@@ -156,6 +162,8 @@ class RunningSafety final : public RunObserver {
   std::vector<double> x_;  // each wheel's nominal position along the track at t = 0, m
   std::vector<Wheelset> wheelsets_;
   std::vector<BodyAxis> body_;
+  std::optional<analysis::BandAccelerationAccumulator> band_;  // body_'s accelerations, band-passed
+  std::vector<double> a_;                                      // this sample's
   std::vector<double> y_, q_;  // this sample's outward lateral and vertical forces
   std::vector<char> arc_;      // and whether each wheel is on the arc
   long outside_ = 0;

@@ -18,6 +18,7 @@
 /// percentiles, medians and r.m.s. unchanged but for its ends.
 
 #include <complex>
+#include <cstddef>
 #include <vector>
 
 namespace hstdyn::analysis {
@@ -58,9 +59,44 @@ class Butterworth {
   };
   void append(int order, double cutoff, bool high);
   Butterworth(double fs) : fs_(fs) {}
+  friend class ButterworthBank;
   double fs_;
   std::vector<Section> sections_;
   bool started_ = false;
+};
+
+/// k channels through the same filter, each as its own Butterworth would run it (the same operations
+/// in the same order: the same bits), their states side by side so that each section is one loop over
+/// the channels, which the compiler may vectorise.
+class ButterworthBank {
+ public:
+  ButterworthBank(const Butterworth& design, std::size_t channels);
+  std::size_t channels() const { return k_; }
+  /// Puts channel c's sections in the steady state of `level` held since −∞ (Butterworth::start).
+  void start(std::size_t c, double level);
+  /// The next outputs y[0 … k) for the next inputs x[0 … k) (y may be x).
+  void filter(const double* x, double* y) {
+    const double* in = x;
+    for (std::size_t j = 0; j < sections_.size(); ++j) {
+      const Butterworth::Section& c = sections_[j];
+      double* s1 = s1_.data() + j * k_;
+      double* s2 = s2_.data() + j * k_;
+      for (std::size_t ch = 0; ch < k_; ++ch) {
+        const double u = in[ch], v = c.b0 * u + s1[ch];
+        s1[ch] = c.b1 * u - c.a1 * v + s2[ch];
+        s2[ch] = c.b2 * u - c.a2 * v;
+        y[ch] = v;
+      }
+      in = y;
+    }
+    if (sections_.empty() && y != x)
+      for (std::size_t ch = 0; ch < k_; ++ch) y[ch] = x[ch];
+  }
+
+ private:
+  std::size_t k_;
+  std::vector<Butterworth::Section> sections_;  // the coefficients (their states unused)
+  std::vector<double> s1_, s2_;                 // section j's state of channel c at j k + c
 };
 
 }  // namespace hstdyn::analysis

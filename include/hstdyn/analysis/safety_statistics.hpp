@@ -38,21 +38,21 @@ inline constexpr double kQuasiStaticSpacing = 0.5;              ///< m, between 
 /// GB/T 5599-2019's limit of ΔQ/Q̄ as the literature quotes it (not checked against the standard).
 inline constexpr double kUnloadingRateLimit = 0.8;
 
-/// Filters on k channels started in the steady state of each channel's mean over its first `prime`
-/// samples (held back until then, or until flush()), then fed in order: out(y) is called with each
-/// filtered sample's k values.
+/// k channels through the same filter, started in the steady state of each channel's mean over its
+/// first `prime` samples (held back until then, or until flush()), then fed in order: out(y) is called
+/// with each filtered sample's k values.
 class PrimedFilters {
  public:
-  PrimedFilters(std::vector<Butterworth> filters, std::size_t prime)
-      : f_(std::move(filters)), prime_(std::max<std::size_t>(prime, 1)), y_(f_.size()) {}
+  PrimedFilters(const Butterworth& filter, std::size_t channels, std::size_t prime)
+      : f_(filter, channels), prime_(std::max<std::size_t>(prime, 1)), y_(channels) {}
   template <class Out>
   void add(const double* x, Out&& out) {
     if (!started_) {
-      head_.insert(head_.end(), x, x + f_.size());
-      if (head_.size() >= prime_ * f_.size()) release(out);
+      head_.insert(head_.end(), x, x + f_.channels());
+      if (head_.size() >= prime_ * f_.channels()) release(out);
       return;
     }
-    for (std::size_t c = 0; c < f_.size(); ++c) y_[c] = f_[c].filter(x[c]);
+    f_.filter(x, y_.data());
     out(y_.data());
   }
   template <class Out>
@@ -63,17 +63,17 @@ class PrimedFilters {
  private:
   template <class Out>
   void release(Out& out) {
-    const std::size_t k = f_.size(), n = head_.size() / k;
+    const std::size_t k = f_.channels(), n = head_.size() / k;
     for (std::size_t c = 0; c < k; ++c) {
       double sum = 0;
       for (std::size_t j = 0; j < n; ++j) sum += head_[j * k + c];
-      f_[c].start(sum / static_cast<double>(n));
+      f_.start(c, sum / static_cast<double>(n));
     }
     started_ = true;
     for (std::size_t j = 0; j < n; ++j) add(head_.data() + j * k, out);
     head_ = {};
   }
-  std::vector<Butterworth> f_;
+  ButterworthBank f_;
   std::size_t prime_;
   std::vector<double> head_;  // the held-back samples, channel after channel
   std::vector<double> y_;
@@ -196,17 +196,21 @@ struct BandAcceleration {
   double rms = std::numeric_limits<double>::quiet_NaN();    ///< m/s²
 };
 
+/// `channels` accelerations through one bank of band passes, each channel's figures its own.
 class BandAccelerationAccumulator {
  public:
-  BandAccelerationAccumulator(double fs, std::size_t samples);
-  void add(double a);
-  BandAcceleration result();
+  BandAccelerationAccumulator(double fs, std::size_t samples, std::size_t channels = 1);
+  void add(double a) { add(&a); }
+  /// One sample of every channel.
+  void add(const double* a);
+  /// Channel c's figures (the first call filters what is held back).
+  BandAcceleration result(std::size_t c = 0);
 
  private:
-  void take(double b);
+  void take(const double* b);
   PrimedFilters band_;
-  TailPercentile lo_, hi_;
-  double sum_sq_ = 0;
+  std::vector<TailPercentile> lo_, hi_;
+  std::vector<double> sum_sq_;
   std::size_t n_ = 0;
 };
 
