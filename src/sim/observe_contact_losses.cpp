@@ -13,14 +13,14 @@ namespace {
 class LossCounter final : public RunObserver {
  public:
   explicit LossCounter(const Simulation& sim)
-      : m_(sim.model()), in_contact_(m_.wheels.size(), true), per_wheel_(m_.wheels.size(), 0) {}
+      : m_(sim.model()), in_contact_(m_.wheels.size(), 1), per_wheel_(m_.wheels.size(), 0) {}
   void sample(const RunSample& s) override {
     for (std::size_t w = 0; w < m_.wheels.size(); ++w) {
       const bool contact = m_.wheels[w]->load(s.data) > 0;
       if (!contact) {
         ++samples_;
         ++per_wheel_[w];
-        if (in_contact_[w]) ++events_;
+        if (in_contact_[w] != 0) ++events_;
       }
       in_contact_[w] = contact;
     }
@@ -38,7 +38,7 @@ class LossCounter final : public RunObserver {
 
  private:
   const Model& m_;
-  std::vector<bool> in_contact_;
+  std::vector<char> in_contact_;  // bytes, not vector<bool>'s bits: one load and store a wheel
   std::vector<long> per_wheel_;  // samples without contact
   long events_ = 0, samples_ = 0;
 };

@@ -55,7 +55,7 @@ class RunningSafety final : public RunObserver {
       y_[w] = wheels_[w]->outward_lateral(s.data);
       q_[w] = wheels_[w]->load(s.data);
       wheel_[w].add(y_[w], q_[w]);
-      arc_[w] = on_arc(x_[w] + m_.speed * s.t);
+      arc_[w] = curved_ && on_arc(x_[w] + m_.speed * s.t);
       outside = outside || wheels_[w]->outside_tables(s.data);
     }
     if (forces_) forces_->add(y_.data(), q_.data(), arc_.data());
@@ -166,6 +166,7 @@ class RunningSafety final : public RunObserver {
   std::vector<double> a_;                                      // this sample's
   std::vector<double> y_, q_;  // this sample's outward lateral and vertical forces
   std::vector<char> arc_;      // and whether each wheel is on the arc
+  bool curved_ = sim_.scenario().curve.radius > 0;
   long outside_ = 0;
 };
 
