@@ -34,32 +34,14 @@ void SlidingMeanMax::sample_means(std::size_t every, std::vector<TailPercentile>
   tails_ = std::move(tails);
 }
 
-void SlidingMeanMax::evaluate(std::size_t start) {
-  // The windows start one sample apart: a count of them since the last sampled one, not start % every.
-  const bool sampled = every_ > 0 && phase_ == 0;
-  if (every_ > 0 && ++phase_ == every_) phase_ = 0;
-  if (n_ == 0) return;
-  const double mean = sum_ / static_cast<double>(n_);
-  if (!r_.found || mean > r_.value) r_.value = mean, r_.at = start, r_.found = true;
-  if (!low_.found || mean < low_.value) low_.value = mean, low_.at = start, low_.found = true;
-  if (sampled)
-    for (TailPercentile& t : tails_) t.add(mean);
+void SlidingMeanMax::feed_tails(double mean) {
+  for (TailPercentile& t : tails_) t.add(mean);
 }
 
 std::size_t sampled_windows(std::size_t n, std::size_t window, std::size_t every) {
   return n < window || every == 0 ? 0 : (n - window) / every + 1;
 }
 
-void SlidingMeanMax::add(double x, bool valid) {
-  if (window_ == 0) return;
-  const std::size_t i = seen_++, slot = slot_;
-  if (++slot_ == window_) slot_ = 0;  // i % window, kept as a count
-  if (i >= window_ && valid_[slot]) sum_ -= x_[slot], --n_;  // the sample leaving the window
-  if (valid) sum_ += x, ++n_;
-  x_[slot] = x;
-  valid_[slot] = valid;
-  if (i + 1 >= window_) evaluate(i + 1 - window_);
-}
 
 SlidingMax sliding_mean_max(std::span<const double> x, std::size_t window, const std::vector<bool>& valid) {
   SlidingMeanMax m(window);

@@ -36,14 +36,6 @@ WheelForceStatistics::WheelForceStatistics(double fs, double speed, std::size_t 
     : q_(kUpper, at_least_one(samples)),
       every_(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kQuasiStaticSpacing / speed * fs)))) {}
 
-void WheelForceStatistics::take(double y, double q, bool on_arc) {
-  q_.add(q);
-  q_max_ = std::max(q_max_, q);
-  if (on_arc && phase_ == 0) y_arc_.push_back(y), q_arc_.push_back(q);
-  if (++phase_ == every_) phase_ = 0;  // i_ % every_, kept as a count
-  ++i_;
-}
-
 WheelForces WheelForceStatistics::result() const {
   WheelForces r;
   if (i_ == 0) return r;
@@ -78,20 +70,8 @@ WheelForces WheelForceAccumulator::result() {
   return stats_.result();
 }
 
-double unloading_rate(double Q_left, double Q_right) {
-  const double l = std::max(Q_left, 0.0), r = std::max(Q_right, 0.0);
-  return l + r > 0 ? std::abs(l - r) / (l + r) : 1.0;
-}
-
 UnloadingRateStatistics::UnloadingRateStatistics(double fs, std::size_t samples)
     : fs_(fs), p_(kUpper, at_least_one(samples)) {}
-
-void UnloadingRateStatistics::take(double q_left, double q_right) {
-  const double rate = unloading_rate(q_left, q_right);
-  p_.add(rate);
-  if (i_ == 0 || rate > r_.max) r_.max = rate, r_.at = static_cast<double>(i_) / fs_;
-  ++i_;
-}
 
 UnloadingRate UnloadingRateStatistics::result() const {
   UnloadingRate r = r_;

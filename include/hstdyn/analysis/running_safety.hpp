@@ -54,7 +54,16 @@ class SlidingMeanMax {
   /// Also feed the mean of every window whose start is a multiple of `every` samples (and that
   /// holds a valid sample) to each of `tails`.
   void sample_means(std::size_t every, std::vector<TailPercentile> tails);
-  void add(double x, bool valid = true);
+  void add(double x, bool valid = true) {
+    if (window_ == 0) return;
+    const std::size_t i = seen_++, slot = slot_;
+    if (++slot_ == window_) slot_ = 0;  // i % window, kept as a count
+    if (i >= window_ && valid_[slot]) sum_ -= x_[slot], --n_;  // the sample leaving the window
+    if (valid) sum_ += x, ++n_;
+    x_[slot] = x;
+    valid_[slot] = valid;
+    if (i + 1 >= window_) evaluate(i + 1 - window_);
+  }
   /// The maximum over the windows completed so far.
   const SlidingMax& result() const { return r_; }
   /// The minimum likewise (its first window, as the maximum's): −(the maximum of −x's means), to
@@ -63,7 +72,17 @@ class SlidingMeanMax {
   const std::vector<TailPercentile>& tails() const { return tails_; }
 
  private:
-  void evaluate(std::size_t start);
+  void evaluate(std::size_t start) {
+    // The windows start one sample apart: a count of them since the last sampled one, not start % every.
+    const bool sampled = every_ > 0 && phase_ == 0;
+    if (every_ > 0 && ++phase_ == every_) phase_ = 0;
+    if (n_ == 0) return;
+    const double mean = sum_ / static_cast<double>(n_);
+    if (!r_.found || mean > r_.value) r_.value = mean, r_.at = start, r_.found = true;
+    if (!low_.found || mean < low_.value) low_.value = mean, low_.at = start, low_.found = true;
+    if (sampled) feed_tails(mean);
+  }
+  void feed_tails(double mean);
   std::size_t window_, every_ = 0;
   std::vector<TailPercentile> tails_;
   std::vector<double> x_;

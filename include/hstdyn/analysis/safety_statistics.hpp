@@ -21,6 +21,7 @@
 /// held back.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -83,6 +84,12 @@ class PrimedFilters {
 /// The p = ½ percentile of v (linear between the order statistics at ½ (n − 1)); NaN for none.
 double median(std::vector<double> v);
 
+/// ΔQ/Q̄ of one sample's forces (N), each taken as 0 where negative.
+inline double unloading_rate(double Q_left, double Q_right) {
+  const double l = std::max(Q_left, 0.0), r = std::max(Q_right, 0.0);
+  return l + r > 0 ? std::abs(l - r) / (l + r) : 1.0;
+}
+
 struct WheelForces {
   double q_p9985 = std::numeric_limits<double>::quiet_NaN();  ///< N (NaN: no sample)
   double q_max = std::numeric_limits<double>::quiet_NaN();    ///< N
@@ -97,7 +104,13 @@ class WheelForceStatistics {
   /// samples: the record's length (the percentile's tail); speed in m/s for the 0.5 m spacing.
   WheelForceStatistics(double fs, double speed, std::size_t samples);
   /// Low-passed Y and Q (N) of one sample, and whether the wheel was on a curve's arc then.
-  void take(double y, double q, bool on_arc);
+  void take(double y, double q, bool on_arc) {
+    q_.add(q);
+    q_max_ = std::max(q_max_, q);
+    if (on_arc && phase_ == 0) y_arc_.push_back(y), q_arc_.push_back(q);
+    if (++phase_ == every_) phase_ = 0;  // i_ % every_, kept as a count
+    ++i_;
+  }
   WheelForces result() const;
 
  private:
@@ -135,7 +148,12 @@ class UnloadingRateStatistics {
  public:
   UnloadingRateStatistics(double fs, std::size_t samples);
   /// The left and right wheels' low-passed Q (N).
-  void take(double q_left, double q_right);
+  void take(double q_left, double q_right) {
+    const double rate = unloading_rate(q_left, q_right);
+    p_.add(rate);
+    if (i_ == 0 || rate > r_.max) r_.max = rate, r_.at = static_cast<double>(i_) / fs_;
+    ++i_;
+  }
   UnloadingRate result() const;
 
  private:
@@ -187,8 +205,6 @@ class LowPassedWheelForces {
   std::vector<UnloadingRateStatistics> sets_;
 };
 
-/// ΔQ/Q̄ of one sample's forces (N), each taken as 0 where negative.
-double unloading_rate(double Q_left, double Q_right);
 
 struct BandAcceleration {
   double p0015 = std::numeric_limits<double>::quiet_NaN();  ///< m/s²
