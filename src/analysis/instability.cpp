@@ -213,7 +213,7 @@ double InstabilityAccumulator::input(std::size_t j) const {
   return j < head_.size() ? head_[j] : ring_[j % ring_.size()];
 }
 
-void InstabilityAccumulator::add(double a) {
+void InstabilityAccumulator::add_slow(double a) {
   if (finished_) throw std::logic_error("InstabilityAccumulator::add after finish");
   if (d_ == 1) {
     kept_.push_back(a);

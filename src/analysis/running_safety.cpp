@@ -55,14 +55,6 @@ WheelSafetyAccumulator::WheelSafetyAccumulator(double Q0, double fs, double spee
   if (means > 0) yq_.sample_means(every, {TailPercentile(kUpper, means)});
 }
 
-void WheelSafetyAccumulator::add(double Y, double Q) {
-  const bool on = Q > 0;
-  yq_.add(on ? Y / Q : 0.0, on);
-  const double unloading = (q0_ - std::max(Q, 0.0)) / q0_;
-  if (unloading > w_.max_unloading) w_.max_unloading = unloading, w_.unloading_at = static_cast<double>(i_) / fs_;
-  ++i_;
-}
-
 WheelSafety WheelSafetyAccumulator::result() const {
   WheelSafety w = w_;
   const SlidingMax& m = yq_.result();

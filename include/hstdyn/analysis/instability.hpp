@@ -61,13 +61,23 @@ class InstabilityAccumulator {
   /// Steps 1 to 3 on another signal, judged against `limit` in its unit (the normal measuring
   /// method's on a wheelset's ΣY, N). @throws std::invalid_argument for fs, speed or limit ≤ 0.
   static InstabilityAccumulator against(double limit, double fs, double speed, std::size_t samples = 0);
-  void add(double lateral_acceleration);
+  void add(double lateral_acceleration) {
+    // Most samples only enter the ring: past the record's first 2h + 1, no resampled value due.
+    if (!finished_ && d_ > 1 && head_.size() > 2 * h_ && next_ * d_ + h_ > n_) {
+      ring_[slot_] = lateral_acceleration;
+      if (++slot_ == ring_.size()) slot_ = 0;
+      ++n_;
+      return;
+    }
+    add_slow(lateral_acceleration);
+  }
   /// The criterion on the samples added, once.
   InstabilityCheck finish();
   /// D: every D-th sample of the low-passed record is kept, at fs' = fs/D.
   std::size_t step() const { return d_; }
 
  private:
+  void add_slow(double a);
   double input(std::size_t j) const;
   void resample(std::size_t m);
   void resample_inside(std::size_t m);

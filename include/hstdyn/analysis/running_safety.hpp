@@ -22,6 +22,7 @@
 /// magnitude of the 0.15 % and 99.85 % ones for ΣY (tail_percentile.hpp: exact, in memory of 0.15 %
 /// of the means).
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -122,7 +123,13 @@ class WheelSafetyAccumulator {
  public:
   /// samples: the record's length, for the percentiles (0: none).
   WheelSafetyAccumulator(double Q0, double fs, double speed, std::size_t samples = 0);
-  void add(double Y, double Q);
+  void add(double Y, double Q) {
+    const bool on = Q > 0;
+    yq_.add(on ? Y / Q : 0.0, on);
+    const double unloading = (q0_ - std::max(Q, 0.0)) / q0_;
+    if (unloading > w_.max_unloading) w_.max_unloading = unloading, w_.unloading_at = static_cast<double>(i_) / fs_;
+    ++i_;
+  }
   WheelSafety result() const;
 
  private:
