@@ -98,20 +98,28 @@ InstabilityCheck criterion(std::span<const double> kept, double fs, std::size_t 
     for (std::size_t r = 0; r < d; ++r)
       lagrange_weights(static_cast<double>(r) / static_cast<double>(d), mid, points, interior[r].data());
     std::vector<double> full, head;
+    full.reserve(n / step + 1), head.reserve(n / step + 1);
     double sum = 0, w[kPoints];
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t m = j / d, r = j % d;
+    // m = j / d, r = j % d and q = j % step kept as counts, not divided out at every sample.
+    for (std::size_t j = 0, m = 0, r = 0, q = 0; j < n; ++j) {
       const std::size_t start = std::min(m - std::min(m, mid), y.size() - points);
       const double* weights = interior[r].data();
       if (m - start != mid) {  // at the record's ends
         lagrange_weights(static_cast<double>(r) / static_cast<double>(d), m - start, points, w);
         weights = w;
       }
+      const double* at = y.data() + start;
       double v = 0;
-      for (std::size_t k = 0; k < points; ++k) v += weights[k] * y[start + k];
+      if (points == kPoints) {  // the same sum, its length known to the compiler
+        for (std::size_t k = 0; k < kPoints; ++k) v += weights[k] * at[k];
+      } else {
+        for (std::size_t k = 0; k < points; ++k) v += weights[k] * at[k];
+      }
       sum += v * v;
-      if (rest > 0 && j % step == rest - 1) head.push_back(sum);
-      if (j % step == step - 1) full.push_back(sum), sum = 0;
+      if (rest > 0 && q == rest - 1) head.push_back(sum);
+      if (q == step - 1) full.push_back(sum), sum = 0;
+      if (++q == step) q = 0;
+      if (++r == d) r = 0, ++m;
     }
     // head[b] is the sum over block b's first `rest` samples, full[b] over the whole block.
     for (std::size_t b = 0, i = 0; i + window <= n; ++b, i += step) {

@@ -76,21 +76,22 @@ class ButterworthBank {
   void start(std::size_t c, double level);
   /// The next outputs y[0 … k) for the next inputs x[0 … k) (y may be x).
   void filter(const double* x, double* y) {
-    const double* in = x;
+    if (y != x)
+      for (std::size_t ch = 0; ch < k_; ++ch) y[ch] = x[ch];
+    // The sections in place on y: y and the states are three arrays apart (restrict), so the loop
+    // over the channels needs no overlap check to run on vectors.
+    double* __restrict out = y;
     for (std::size_t j = 0; j < sections_.size(); ++j) {
-      const Butterworth::Section& c = sections_[j];
-      double* s1 = s1_.data() + j * k_;
-      double* s2 = s2_.data() + j * k_;
+      const Butterworth::Section c = sections_[j];
+      double* __restrict s1 = s1_.data() + j * k_;
+      double* __restrict s2 = s2_.data() + j * k_;
       for (std::size_t ch = 0; ch < k_; ++ch) {
-        const double u = in[ch], v = c.b0 * u + s1[ch];
+        const double u = out[ch], v = c.b0 * u + s1[ch];
         s1[ch] = c.b1 * u - c.a1 * v + s2[ch];
         s2[ch] = c.b2 * u - c.a2 * v;
-        y[ch] = v;
+        out[ch] = v;
       }
-      in = y;
     }
-    if (sections_.empty() && y != x)
-      for (std::size_t ch = 0; ch < k_; ++ch) y[ch] = x[ch];
   }
 
  private:
