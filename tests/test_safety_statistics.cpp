@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -76,6 +77,40 @@ TEST(Butterworth, FiltersSinesByItsGainAndStartsSteady) {
   Butterworth all = Butterworth::low_pass(4, 600, fs);
   EXPECT_EQ(all.filter(3.25), 3.25);
   EXPECT_EQ(all.filter(-1.5), -1.5);
+}
+
+TEST(Butterworth, BankRunsEachChannelAsItsOwnFilter) {
+  // Channels of different signals and start levels through one bank: every output the bits its own
+  // Butterworth gives, for the low pass, the band pass and a low pass that passes all (no sections),
+  // with the outputs written over the inputs too.
+  const double fs = 2000;
+  const std::size_t k = 5;
+  for (const Butterworth& design : {Butterworth::low_pass(4, 20, fs), Butterworth::band_pass(4, 0.4, 10, fs),
+                                    Butterworth::low_pass(4, 1500, fs)}) {
+    ButterworthBank bank(design, k);
+    std::vector<Butterworth> own(k, design);
+    for (std::size_t c = 0; c < k; ++c) {
+      const double level = 1e3 * static_cast<double>(c) - 1.5e3;
+      bank.start(c, level);
+      own[c].start(level);
+    }
+    double x[k], y[k];
+    for (int j = 0; j < 3000; ++j) {
+      for (std::size_t c = 0; c < k; ++c)
+        x[c] = 1e3 * std::sin(2 * kPi * (3.0 + 7.0 * static_cast<double>(c)) * j / fs) + 100.0 * static_cast<double>(c);
+      if (j % 2 == 0) {
+        bank.filter(x, y);
+      } else {
+        bank.filter(x, x);
+        for (std::size_t c = 0; c < k; ++c) y[c] = x[c];
+      }
+      for (std::size_t c = 0; c < k; ++c) {
+        const double expected = own[c].filter(1e3 * std::sin(2 * kPi * (3.0 + 7.0 * static_cast<double>(c)) * j / fs) +
+                                              100.0 * static_cast<double>(c));
+        ASSERT_EQ(y[c], expected) << j << " " << c;
+      }
+    }
+  }
 }
 
 TEST(Butterworth, LowPassDelaysARampByItsGroupDelay) {
@@ -174,6 +209,56 @@ TEST(SafetyStatistics, UnloadingRate) {
   EXPECT_LE(u.p9985, u.max);
 }
 
+TEST(SafetyStatistics, WheelsFilteredOnceGiveWhatEachAccumulatorGives) {
+  // Four wheels as two wheelsets, listed out of order ((2, 0) and (1, 3)), with forces of different
+  // sines and an arc entered at 1.5 s: the shared low pass must give each wheel's statistics and each
+  // wheelset's unloading rate bit for bit as a WheelForceAccumulator per wheel and an
+  // UnloadingRateAccumulator per wheelset filtering their own copies. Twice: a record longer than the
+  // filters' start (50 ms) and one shorter, filtered at the end.
+  const double fs = 2000, V = 50;
+  for (const std::size_t n : {std::size_t{6000}, std::size_t{60}}) {
+    const std::vector<std::pair<std::size_t, std::size_t>> pairs{{2, 0}, {1, 3}};
+    LowPassedWheelForces shared(4, pairs, fs, V, n);
+    std::vector<WheelForceAccumulator> wheels(4, WheelForceAccumulator(fs, V, n));
+    std::vector<UnloadingRateAccumulator> sets(2, UnloadingRateAccumulator(fs, n));
+    double Y[4], Q[4];
+    char arc[4];
+    for (std::size_t j = 0; j < n; ++j) {
+      const double t = static_cast<double>(j) / fs;
+      for (std::size_t w = 0; w < 4; ++w) {
+        const double k = static_cast<double>(w + 1);
+        Q[w] = 70e3 + 8e3 * std::sin(2 * kPi * 1.3 * k * t) + 3e3 * std::sin(2 * kPi * 45 * t + k);
+        Y[w] = 5e3 * std::cos(2 * kPi * 0.7 * k * t) - 1e3 * k;
+        arc[w] = t + 0.1 * k >= 1.5;
+        wheels[w].add(Y[w], Q[w], arc[w] != 0);
+      }
+      for (std::size_t s = 0; s < 2; ++s) sets[s].add(Q[pairs[s].first], Q[pairs[s].second]);
+      shared.add(Y, Q, arc);
+    }
+    shared.finish();
+    for (std::size_t w = 0; w < 4; ++w) {
+      const WheelForces a = shared.wheel(w), b = wheels[w].result();
+      EXPECT_EQ(a.q_p9985, b.q_p9985) << n << " " << w;
+      EXPECT_EQ(a.q_max, b.q_max) << n << " " << w;
+      EXPECT_EQ(a.arc_values, b.arc_values) << n << " " << w;
+      if (n > 1000) {
+        EXPECT_GT(a.arc_values, 0u);
+        EXPECT_EQ(a.y_qst, b.y_qst) << w;
+        EXPECT_EQ(a.q_qst, b.q_qst) << w;
+      }
+    }
+    for (std::size_t s = 0; s < 2; ++s) {
+      const UnloadingRate a = shared.wheelset(s), b = sets[s].result();
+      EXPECT_EQ(a.max, b.max) << n << " " << s;
+      EXPECT_EQ(a.at, b.at) << n << " " << s;
+      EXPECT_EQ(a.p9985, b.p9985) << n << " " << s;
+      if (n > 1000) {
+        EXPECT_GT(a.max, 0.05);  // the wheels' sines apart: not a trivial rate
+      }
+    }
+  }
+}
+
 TEST(SafetyStatistics, FiltersStartOnTheFirstPeriodsMeanNotOneInstant) {
   // Equal wheels at 80 kN but for the first sample of the left one, 0 (one instant's spike). Started on
   // that sample the low pass would read ΔQ/Q̄ = 1 at the start; started on the mean of the first 50 ms
@@ -199,13 +284,16 @@ TEST(SafetyStatistics, BandPassedAcceleration) {
   // G₂ cos(0.0015 π) to the second's amplitude.
   const double fs = 200;
   const std::size_t n = 24000;
-  BandAccelerationAccumulator acc(fs, n);
+  BandAccelerationAccumulator acc(fs, n), pair(fs, n, 2);
   double sum_sq = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const double t = static_cast<double>(j) / fs, w = t < 10 ? (1 - std::cos(kPi * t / 10)) / 2 : 1.0;
     const double s = w * std::sin(2 * kPi * 2 * t);
     sum_sq += s * s;
     acc.add(5 + s + 0.5 * std::sin(2 * kPi * 40 * t));
+    // Two channels of one bank: the same signal, and it times −2 (exact, as every step of a linear filter).
+    const double both[2] = {5 + s + 0.5 * std::sin(2 * kPi * 40 * t), -2 * (5 + s + 0.5 * std::sin(2 * kPi * 40 * t))};
+    pair.add(both);
   }
   const auto G = [&](double f) { return butterworth_high_pass_gain(4, 0.4, f, fs) * butterworth_low_pass_gain(4, 10, f, fs); };
   const double g2 = G(2), g40 = 0.5 * G(40);
@@ -215,6 +303,13 @@ TEST(SafetyStatistics, BandPassedAcceleration) {
   EXPECT_NEAR(a.rms, std::sqrt(g2 * g2 * sum_sq / static_cast<double>(n) + g40 * g40 / 2), 1e-3);
   EXPECT_NEAR(a.p9985, g2 * std::cos(0.0015 * kPi), g40 + 1e-3);
   EXPECT_NEAR(a.p0015, -g2 * std::cos(0.0015 * kPi), g40 + 1e-3);
+  const BandAcceleration b0 = pair.result(0), b1 = pair.result(1);
+  EXPECT_EQ(b0.p0015, a.p0015);
+  EXPECT_EQ(b0.p9985, a.p9985);
+  EXPECT_EQ(b0.rms, a.rms);
+  EXPECT_EQ(b1.p9985, -2 * a.p0015);
+  EXPECT_EQ(b1.p0015, -2 * a.p9985);
+  EXPECT_EQ(b1.rms, 2 * a.rms);
 }
 
 }  // namespace

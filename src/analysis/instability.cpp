@@ -98,20 +98,28 @@ InstabilityCheck criterion(std::span<const double> kept, double fs, std::size_t 
     for (std::size_t r = 0; r < d; ++r)
       lagrange_weights(static_cast<double>(r) / static_cast<double>(d), mid, points, interior[r].data());
     std::vector<double> full, head;
+    full.reserve(n / step + 1), head.reserve(n / step + 1);
     double sum = 0, w[kPoints];
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t m = j / d, r = j % d;
+    // m = j / d, r = j % d and q = j % step kept as counts, not divided out at every sample.
+    for (std::size_t j = 0, m = 0, r = 0, q = 0; j < n; ++j) {
       const std::size_t start = std::min(m - std::min(m, mid), y.size() - points);
       const double* weights = interior[r].data();
       if (m - start != mid) {  // at the record's ends
         lagrange_weights(static_cast<double>(r) / static_cast<double>(d), m - start, points, w);
         weights = w;
       }
+      const double* at = y.data() + start;
       double v = 0;
-      for (std::size_t k = 0; k < points; ++k) v += weights[k] * y[start + k];
+      if (points == kPoints) {  // the same sum, its length known to the compiler
+        for (std::size_t k = 0; k < kPoints; ++k) v += weights[k] * at[k];
+      } else {
+        for (std::size_t k = 0; k < points; ++k) v += weights[k] * at[k];
+      }
       sum += v * v;
-      if (rest > 0 && j % step == rest - 1) head.push_back(sum);
-      if (j % step == step - 1) full.push_back(sum), sum = 0;
+      if (rest > 0 && q == rest - 1) head.push_back(sum);
+      if (q == step - 1) full.push_back(sum), sum = 0;
+      if (++q == step) q = 0;
+      if (++r == d) r = 0, ++m;
     }
     // head[b] is the sum over block b's first `rest` samples, full[b] over the whole block.
     for (std::size_t b = 0, i = 0; i + window <= n; ++b, i += step) {
@@ -193,24 +201,40 @@ void InstabilityAccumulator::resample(std::size_t m) {
   kept_[m] = v;
 }
 
+// resample(m) for a value whose taps all lie within the inputs still in the ring (no wrap at the
+// record's ends): the same products summed in the same order, over the ring's two runs, without an
+// index reduced per tap.
+void InstabilityAccumulator::resample_inside(std::size_t m) {
+  const std::size_t size = ring_.size(), first = m * d_ - h_, taps = taps_.size();
+  const std::size_t slot = first % size, run = std::min(taps, size - slot);
+  const double* t = taps_.data();
+  const double* x = ring_.data() + slot;
+  double v = 0;
+  for (std::size_t k = 0; k < run; ++k) v += t[k] * x[k];
+  x = ring_.data();
+  for (std::size_t k = run; k < taps; ++k) v += t[k] * x[k - run];
+  kept_[m] = v;
+}
+
 // Sample j: the first 2h + 1 of the record are kept apart for the wrap at its end.
 double InstabilityAccumulator::input(std::size_t j) const {
   return j < head_.size() ? head_[j] : ring_[j % ring_.size()];
 }
 
-void InstabilityAccumulator::add(double a) {
+void InstabilityAccumulator::add_slow(double a) {
   if (finished_) throw std::logic_error("InstabilityAccumulator::add after finish");
   if (d_ == 1) {
     kept_.push_back(a);
     return;
   }
   if (head_.size() < 2 * h_ + 1) head_.push_back(a);
-  ring_[n_ % ring_.size()] = a;
+  ring_[slot_] = a;
+  if (++slot_ == ring_.size()) slot_ = 0;  // n_ % the ring's size, kept as a count
   ++n_;
   // Every value whose taps the inputs now reach; those that reach before the start wait for the end.
   while (next_ * d_ + h_ < n_) {
     kept_.push_back(0);
-    if (next_ * d_ >= h_) resample(next_);
+    if (next_ * d_ >= h_) resample_inside(next_);
     ++next_;
   }
 }

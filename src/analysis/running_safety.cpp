@@ -34,27 +34,14 @@ void SlidingMeanMax::sample_means(std::size_t every, std::vector<TailPercentile>
   tails_ = std::move(tails);
 }
 
-void SlidingMeanMax::evaluate(std::size_t start) {
-  if (n_ == 0) return;
-  const double mean = sum_ / static_cast<double>(n_);
-  if (!r_.found || mean > r_.value) r_.value = mean, r_.at = start, r_.found = true;
-  if (every_ > 0 && start % every_ == 0)
-    for (TailPercentile& t : tails_) t.add(mean);
+void SlidingMeanMax::feed_tails(double mean) {
+  for (TailPercentile& t : tails_) t.add(mean);
 }
 
 std::size_t sampled_windows(std::size_t n, std::size_t window, std::size_t every) {
   return n < window || every == 0 ? 0 : (n - window) / every + 1;
 }
 
-void SlidingMeanMax::add(double x, bool valid) {
-  if (window_ == 0) return;
-  const std::size_t i = seen_++, slot = i % window_;
-  if (i >= window_ && valid_[slot]) sum_ -= x_[slot], --n_;  // the sample leaving the window
-  if (valid) sum_ += x, ++n_;
-  x_[slot] = x;
-  valid_[slot] = valid;
-  if (i + 1 >= window_) evaluate(i + 1 - window_);
-}
 
 SlidingMax sliding_mean_max(std::span<const double> x, std::size_t window, const std::vector<bool>& valid) {
   SlidingMeanMax m(window);
@@ -66,14 +53,6 @@ WheelSafetyAccumulator::WheelSafetyAccumulator(double Q0, double fs, double spee
     : q0_(Q0), fs_(fs), yq_(window_samples(fs, speed)) {
   const std::size_t every = spacing_samples(fs, speed), means = sampled_windows(samples, window_samples(fs, speed), every);
   if (means > 0) yq_.sample_means(every, {TailPercentile(kUpper, means)});
-}
-
-void WheelSafetyAccumulator::add(double Y, double Q) {
-  const bool on = Q > 0;
-  yq_.add(on ? Y / Q : 0.0, on);
-  const double unloading = (q0_ - std::max(Q, 0.0)) / q0_;
-  if (unloading > w_.max_unloading) w_.max_unloading = unloading, w_.unloading_at = static_cast<double>(i_) / fs_;
-  ++i_;
 }
 
 WheelSafety WheelSafetyAccumulator::result() const {
@@ -92,7 +71,7 @@ WheelSafety wheel_safety(std::span<const double> Y, std::span<const double> Q, d
 }
 
 WheelsetSafetyAccumulator::WheelsetSafetyAccumulator(double fs, double speed, std::size_t samples)
-    : fs_(fs), plus_(window_samples(fs, speed)), minus_(window_samples(fs, speed)) {
+    : fs_(fs), plus_(window_samples(fs, speed)) {
   const std::size_t every = spacing_samples(fs, speed), means = sampled_windows(samples, window_samples(fs, speed), every);
   if (means > 0) plus_.sample_means(every, {TailPercentile(kUpper, means), TailPercentile(kLower, means)});
 }
@@ -101,11 +80,12 @@ void WheelsetSafetyAccumulator::add(double Y_left, double Y_right) {
   // ΣY to the left is Y_left (outward = +y) minus Y_right (outward = −y); both signs count.
   const double plus = Y_left - Y_right;
   plus_.add(plus);
-  minus_.add(-plus);
 }
 
 WheelsetSafety WheelsetSafetyAccumulator::result() const {
-  const SlidingMax &a = plus_.result(), &b = minus_.result();
+  const SlidingMax& a = plus_.result();
+  SlidingMax b = plus_.lowest();  // the largest mean of −ΣY
+  b.value = -b.value;
   const SlidingMax& m = b.found && (!a.found || b.value > a.value) ? b : a;
   const auto& t = plus_.tails();
   const double p = t.size() == 2 ? std::max(std::abs(t[0].value()), std::abs(t[1].value())) : std::nan("");

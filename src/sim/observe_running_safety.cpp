@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "hstdyn/analysis/running_safety.hpp"
 #include "hstdyn/analysis/safety_statistics.hpp"
@@ -25,14 +26,15 @@ class RunningSafety final : public RunObserver {
     const std::vector<double>& load0 = sim_.statics().wheel_load;
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       wheel_.emplace_back(load0[w], rate, m_.speed, n);
-      forces_.emplace_back(rate, m_.speed, n);
       x_.push_back(m_.bodies[static_cast<std::size_t>(wheels_[w]->wheelset())].position.x());
     }
-    for (const auto& [a, b] : detail::wheelset_pairs(wheels_))
-      wheelsets_.push_back({a, b, analysis::WheelsetSafetyAccumulator(rate, m_.speed, n),
-                            analysis::UnloadingRateAccumulator(rate, n)});
+    const auto pairs = detail::wheelset_pairs(wheels_);
+    for (const auto& [a, b] : pairs) wheelsets_.push_back({a, b, analysis::WheelsetSafetyAccumulator(rate, m_.speed, n)});
+    // The wheels' forces low-passed once, for their own statistics and their wheelsets' unloading rates.
+    forces_.emplace(wheels_.size(), pairs, rate, m_.speed, n);
     y_.resize(wheels_.size());
     q_.resize(wheels_.size());
+    arc_.resize(wheels_.size());
     // EN 14363's ÿ*, z̈*: on the car body's floor above each bogie centre (its floor points but the
     // centre's), along the axes the car body moves.
     for (std::size_t p = 0; p < m_.floor_points.size(); ++p) {
@@ -40,8 +42,11 @@ class RunningSafety final : public RunObserver {
       if (fp.name.ends_with("centre")) continue;
       const Body& body = m_.bodies[static_cast<std::size_t>(fp.body)];
       for (const int c : {kY, kZ})
-        if (body.index[c] >= 0) body_.push_back({p, c, analysis::BandAccelerationAccumulator(rate, n)});
+        if (body.index[c] >= 0) body_.push_back({p, c});
     }
+    // One bank of band passes for them all.
+    if (!body_.empty()) band_.emplace(rate, n, body_.size());
+    a_.resize(body_.size());
   }
   bool needs_floor_frame() const override { return !body_.empty(); }
   void sample(const RunSample& s) override {
@@ -50,15 +55,16 @@ class RunningSafety final : public RunObserver {
       y_[w] = wheels_[w]->outward_lateral(s.data);
       q_[w] = wheels_[w]->load(s.data);
       wheel_[w].add(y_[w], q_[w]);
-      forces_[w].add(y_[w], q_[w], on_arc(x_[w] + m_.speed * s.t));
+      arc_[w] = curved_ && on_arc(x_[w] + m_.speed * s.t);
       outside = outside || wheels_[w]->outside_tables(s.data);
     }
-    for (Wheelset& ws : wheelsets_) {
-      ws.safety.add(y_[ws.left], y_[ws.right]);
-      ws.unloading.add(q_[ws.left], q_[ws.right]);
+    if (forces_) forces_->add(y_.data(), q_.data(), arc_.data());
+    for (Wheelset& ws : wheelsets_) ws.safety.add(y_[ws.left], y_[ws.right]);
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      const BodyAxis& b = body_[k];
+      a_[k] = m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis);
     }
-    for (BodyAxis& b : body_)
-      b.band.add(m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis));
+    if (band_) band_->add(a_.data());
     if (outside) ++outside_;
   }
   // running_safety, for full3d's wheels: each wheel's and wheelset's largest 2 m sliding means
@@ -71,9 +77,10 @@ class RunningSafety final : public RunObserver {
     const double friction = sim_.scenario().contact.friction;
     const double nadal = flange_angle > 0 ? analysis::nadal_limit(flange_angle, friction) : 0;
     SummaryValue wheels = SummaryValue::array(), sets = SummaryValue::array();
+    forces_->finish();
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       const analysis::WheelSafety s = wheel_[w].result();
-      const analysis::WheelForces f = forces_[w].result();
+      const analysis::WheelForces f = forces_->wheel(w);
       wheels.push(SummaryValue::object({{"wheel", wheels_[w]->name()},
                                         {"max_yq_2m", s.max_yq_2m},
                                         {"yq_2m_p99_85", finite_or_null(s.yq_2m_p9985)},
@@ -87,9 +94,10 @@ class RunningSafety final : public RunObserver {
                                         {"qst_values", static_cast<long>(f.arc_values)}}));
     }
     const std::vector<double>& load0 = sim_.statics().wheel_load;
-    for (Wheelset& ws : wheelsets_) {
+    for (std::size_t k = 0; k < wheelsets_.size(); ++k) {
+      const Wheelset& ws = wheelsets_[k];
       const analysis::WheelsetSafety s = ws.safety.result();
-      const analysis::UnloadingRate u = ws.unloading.result();
+      const analysis::UnloadingRate u = forces_->wheelset(k);
       sets.push(SummaryValue::object(
           {{"wheelset", m_.bodies[static_cast<std::size_t>(wheels_[ws.left]->wheelset())].name},
            {"max_track_shift_force_2m_N", s.max_track_shift_2m},
@@ -103,8 +111,9 @@ class RunningSafety final : public RunObserver {
            {"unloading_rate_limit_unverified", true}}));
     }
     SummaryValue body = SummaryValue::array();
-    for (BodyAxis& b : body_) {
-      const analysis::BandAcceleration a = b.band.result();
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      const BodyAxis& b = body_[k];
+      const analysis::BandAcceleration a = band_->result(k);
       body.push(SummaryValue::object({{"point", m_.floor_points[b.point].name},
                                       {"axis", b.axis == kY ? "y" : "z"},
                                       {"p0_15_m_s2", finite_or_null(a.p0015)},
@@ -133,12 +142,10 @@ class RunningSafety final : public RunObserver {
   struct Wheelset {
     std::size_t left, right;  // indices into wheels_
     analysis::WheelsetSafetyAccumulator safety;
-    analysis::UnloadingRateAccumulator unloading;
   };
   struct BodyAxis {
     std::size_t point;  // into m_.floor_points
     int axis;           // kY or kZ
-    analysis::BandAccelerationAccumulator band;
   };
   static SummaryValue finite_or_null(double v) { return std::isfinite(v) ? SummaryValue(v) : SummaryValue(); }
   // Whether track position s (m) lies on the curve's arc (all of it with steady curving).
@@ -151,11 +158,15 @@ class RunningSafety final : public RunObserver {
   const Model& m_;
   std::vector<const SpatialWheelRail*> wheels_;
   std::vector<analysis::WheelSafetyAccumulator> wheel_;
-  std::vector<analysis::WheelForceAccumulator> forces_;
+  std::optional<analysis::LowPassedWheelForces> forces_;  // every wheel's 20 Hz forces, once
   std::vector<double> x_;  // each wheel's nominal position along the track at t = 0, m
   std::vector<Wheelset> wheelsets_;
   std::vector<BodyAxis> body_;
+  std::optional<analysis::BandAccelerationAccumulator> band_;  // body_'s accelerations, band-passed
+  std::vector<double> a_;                                      // this sample's
   std::vector<double> y_, q_;  // this sample's outward lateral and vertical forces
+  std::vector<char> arc_;      // and whether each wheel is on the arc
+  bool curved_ = sim_.scenario().curve.radius > 0;
   long outside_ = 0;
 };
 

@@ -22,6 +22,7 @@
 /// magnitude of the 0.15 % and 99.85 % ones for ΣY (tail_percentile.hpp: exact, in memory of 0.15 %
 /// of the means).
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -54,20 +55,43 @@ class SlidingMeanMax {
   /// Also feed the mean of every window whose start is a multiple of `every` samples (and that
   /// holds a valid sample) to each of `tails`.
   void sample_means(std::size_t every, std::vector<TailPercentile> tails);
-  void add(double x, bool valid = true);
+  void add(double x, bool valid = true) {
+    if (window_ == 0) return;
+    const std::size_t i = seen_++, slot = slot_;
+    if (++slot_ == window_) slot_ = 0;  // i % window, kept as a count
+    if (i >= window_ && valid_[slot]) sum_ -= x_[slot], --n_;  // the sample leaving the window
+    if (valid) sum_ += x, ++n_;
+    x_[slot] = x;
+    valid_[slot] = valid;
+    if (i + 1 >= window_) evaluate(i + 1 - window_);
+  }
   /// The maximum over the windows completed so far.
   const SlidingMax& result() const { return r_; }
+  /// The minimum likewise (its first window, as the maximum's): −(the maximum of −x's means), to
+  /// the bit, the sums of −x being the negated sums of x.
+  const SlidingMax& lowest() const { return low_; }
   const std::vector<TailPercentile>& tails() const { return tails_; }
 
  private:
-  void evaluate(std::size_t start);
+  void evaluate(std::size_t start) {
+    // The windows start one sample apart: a count of them since the last sampled one, not start % every.
+    const bool sampled = every_ > 0 && phase_ == 0;
+    if (every_ > 0 && ++phase_ == every_) phase_ = 0;
+    if (n_ == 0) return;
+    const double mean = sum_ / static_cast<double>(n_);
+    if (!r_.found || mean > r_.value) r_.value = mean, r_.at = start, r_.found = true;
+    if (!low_.found || mean < low_.value) low_.value = mean, low_.at = start, low_.found = true;
+    if (sampled) feed_tails(mean);
+  }
+  void feed_tails(double mean);
   std::size_t window_, every_ = 0;
   std::vector<TailPercentile> tails_;
   std::vector<double> x_;
   std::vector<char> valid_;
   std::size_t seen_ = 0, n_ = 0;
+  std::size_t slot_ = 0, phase_ = 0;  // seen_ % window_; windows evaluated since the last sampled one, % every_
   double sum_ = 0;
-  SlidingMax r_;
+  SlidingMax r_, low_;
 };
 
 /// The windows of `window` samples, started every `every`, in a record of n samples.
@@ -99,7 +123,13 @@ class WheelSafetyAccumulator {
  public:
   /// samples: the record's length, for the percentiles (0: none).
   WheelSafetyAccumulator(double Q0, double fs, double speed, std::size_t samples = 0);
-  void add(double Y, double Q);
+  void add(double Y, double Q) {
+    const bool on = Q > 0;
+    yq_.add(on ? Y / Q : 0.0, on);
+    const double unloading = (q0_ - std::max(Q, 0.0)) / q0_;
+    if (unloading > w_.max_unloading) w_.max_unloading = unloading, w_.unloading_at = static_cast<double>(i_) / fs_;
+    ++i_;
+  }
   WheelSafety result() const;
 
  private:
@@ -118,7 +148,7 @@ class WheelsetSafetyAccumulator {
 
  private:
   double fs_;
-  SlidingMeanMax plus_, minus_;
+  SlidingMeanMax plus_;  // ΣY to the left; its lowest mean the largest to the right
 };
 
 }  // namespace hstdyn::analysis
