@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "contact_support.hpp"
@@ -133,6 +134,38 @@ TEST(ContactTable, TouchingLookupKeepsTheFirstContact) {
       });
   EXPECT_GT(two_tread, 20);
   EXPECT_GT(flange, 20);
+}
+
+// The lookup of the heights alone leaves the same points, with the same heights and barriers, and a
+// point completed is the full lookup's to the bit: for the flange and the tread, and for a tread of
+// several zones.
+TEST(ContactTable, HeightsLookupCompletesToTheTouchingLookup) {
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{}, std::vector<std::string>{"contact.back_to_back_mm=1353", "contact.points=multi"}}) {
+    const Tables t = build(sets);
+    int compared = 0;
+    for (double y = -0.0119; y < 0.012; y += 0.00037)
+      for (double phi = -0.0195; phi < 0.02; phi += 0.0031)
+        for (Side side : {Side::left, Side::right}) {
+          TouchingPoints full, heights;
+          t.table->lookup_touching(side, y, phi, full);
+          t.table->lookup_heights(side, y, phi, heights);
+          ASSERT_EQ(heights.count, full.count);
+          for (std::size_t k = 0; k < full.count; ++k) {
+            EXPECT_EQ(heights.zone[k], full.zone[k]);
+            EXPECT_EQ(heights.dz(k), full.dz(k));
+            EXPECT_EQ(heights.barrier_flange_side(k), full.barrier_flange_side(k));
+            EXPECT_EQ(heights.barrier_field_side(k), full.barrier_field_side(k));
+            heights.complete(k);
+            for (std::size_t f = 0; f < ContactTable::kFields; ++f) {
+              EXPECT_EQ(std::memcmp(&heights.fields[k][f], &full.fields[k][f], sizeof(double)), 0)
+                  << y << " " << phi << " field " << f;
+            }
+            ++compared;
+          }
+        }
+    EXPECT_GT(compared, 1000);
+  }
 }
 
 TEST(ContactTable, InterpolationStaysCloseToTheSearch) {

@@ -11,7 +11,6 @@ namespace hstdyn::contact {
 namespace {
 
 constexpr std::size_t kMaxNodes = 400000;
-constexpr double kMinCurvatureRatio = 1e-3;
 constexpr std::size_t kPoint = ContactTable::kFields;
 // A barrier stored for none (+∞), m: far beyond any compression, and finite for the interpolation.
 constexpr double kNoBarrier = 1.0;
@@ -37,11 +36,6 @@ TablePoint tabulate(const ContactPoint& g, const ContactMaterial& m) {
 }
 
 }  // namespace
-
-RelativeCurvatures clamped_curvatures(const ContactPoint& g) {
-  const double A = std::max(g.curv_x, kMinCurvatureRatio * std::abs(g.curv_y));
-  return {A, std::max(g.curv_y, kMinCurvatureRatio * A)};
-}
 
 HertzContact point_hertz(const TablePoint& p, double N, const ContactMaterial& material) {
   const auto [A, B] = clamped_curvatures(p.geometry);
@@ -157,30 +151,60 @@ namespace {
 // gradients (fields 0, 17, 18), and the gradients as the interpolant's own derivatives, so that a
 // force derived from the height is the gradient of one function and conserves energy; every other
 // field bilinearly.
-[[gnu::always_inline]] inline void interpolate_point(const double* n00, const double* n01, const double* n10, const double* n11, double u,
-                       double v, double hy, double hp, double* mix, std::size_t fields = kPoint) {
-  const double w00 = (1 - u) * (1 - v), w01 = (1 - u) * v, w10 = u * (1 - v), w11 = u * v;
-  for (std::size_t f = 0; f < fields; ++f) mix[f] = w00 * n00[f] + w01 * n01[f] + w10 * n10[f] + w11 * n11[f];
-  const auto h = [](double t, double f0, double d0, double f1, double d1) {
-    const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (3 * t2 - 2 * t3) * f1 + (t3 - t2) * d1;
-  };
-  const auto dh = [](double t, double f0, double d0, double f1, double d1) {
-    const double t2 = t * t;
-    return (6 * t2 - 6 * t) * f0 + (3 * t2 - 4 * t + 1) * d0 + (6 * t - 6 * t2) * f1 + (3 * t2 - 2 * t) * d1;
-  };
-  // The tensor product of cubic Hermite bases with zero cross derivatives: in φ through values and
-  // φ-gradients at i and i + 1, then in y through those and the y-gradients, weighted in φ alike.
-  const double g1 = v * v * (3 - 2 * v), g0 = 1 - g1, dg1 = 6 * v * (1 - v);
-  const double e0 = h(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp);
-  const double e1 = h(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp);
-  const double de0 = dh(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp);
-  const double de1 = dh(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp);
-  const double d0 = g0 * n00[17] + g1 * n01[17], d1 = g0 * n10[17] + g1 * n11[17];
+[[gnu::always_inline]] inline double hermite(double t, double f0, double d0, double f1, double d1) {
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (3 * t2 - 2 * t3) * f1 + (t3 - t2) * d1;
+}
+[[gnu::always_inline]] inline double hermite_slope(double t, double f0, double d0, double f1, double d1) {
+  const double t2 = t * t;
+  return (6 * t2 - 6 * t) * f0 + (3 * t2 - 4 * t + 1) * d0 + (6 * t - 6 * t2) * f1 + (3 * t2 - 2 * t) * d1;
+}
+
+// The tensor product of cubic Hermite bases with zero cross derivatives: in φ through values and
+// φ-gradients at i and i + 1 (e0, e1), then in y through those and the y-gradients, weighted in φ
+// alike (d0, d1).
+struct HeightTerms {
+  double e0, e1, d0, d1;
+};
+[[gnu::always_inline]] inline HeightTerms height_terms(const double* n00, const double* n01, const double* n10,
+                                                       const double* n11, double v, double hp) {
+  const double g1 = v * v * (3 - 2 * v), g0 = 1 - g1;
+  return {hermite(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp), hermite(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp),
+          g0 * n00[17] + g1 * n01[17], g0 * n10[17] + g1 * n11[17]};
+}
+[[gnu::always_inline]] inline double height(const HeightTerms& h, double u, double hy) {
+  return hermite(u, h.e0, h.d0 * hy, h.e1, h.d1 * hy);
+}
+// The height's gradients (fields 17, 18), the interpolant's own derivatives.
+[[gnu::always_inline]] inline void height_slopes(const double* n00, const double* n01, const double* n10,
+                                                 const double* n11, const HeightTerms& h, double u, double v,
+                                                 double hy, double hp, double* mix) {
+  const double dg1 = 6 * v * (1 - v);
+  const double de0 = hermite_slope(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp);
+  const double de1 = hermite_slope(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp);
   const double dd0 = dg1 * (n01[17] - n00[17]), dd1 = dg1 * (n11[17] - n10[17]);
-  mix[0] = h(u, e0, d0 * hy, e1, d1 * hy);
-  mix[17] = dh(u, e0, d0 * hy, e1, d1 * hy) / hy;
-  mix[18] = h(u, de0, dd0 * hy, de1, dd1 * hy) / hp;
+  mix[17] = hermite_slope(u, h.e0, h.d0 * hy, h.e1, h.d1 * hy) / hy;
+  mix[18] = hermite(u, de0, dd0 * hy, de1, dd1 * hy) / hp;
+}
+
+// Fields [from, to) bilinearly (the table's nodes and the point apart).
+[[gnu::always_inline]] inline void interpolate_linear(const double* __restrict n00, const double* __restrict n01,
+                                                      const double* __restrict n10, const double* __restrict n11,
+                                                      double u, double v, double* __restrict mix, std::size_t from,
+                                                      std::size_t to) {
+  const double w00 = (1 - u) * (1 - v), w01 = (1 - u) * v, w10 = u * (1 - v), w11 = u * v;
+  for (std::size_t f = from; f < to; ++f) mix[f] = w00 * n00[f] + w01 * n01[f] + w10 * n10[f] + w11 * n11[f];
+}
+
+// The point's first `fields` fields (the barriers, 19 and 20, the last).
+[[gnu::always_inline]] inline void interpolate_point(const double* n00, const double* n01, const double* n10,
+                                                     const double* n11, double u, double v, double hy, double hp,
+                                                     double* mix, std::size_t fields = kPoint) {
+  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
+  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
+  const HeightTerms h = height_terms(n00, n01, n10, n11, v, hp);
+  mix[0] = height(h, u, hy);
+  height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
 }
 
 }  // namespace
@@ -216,12 +240,14 @@ TableContact ContactTable::lookup(Side side, double y, double roll) const noexce
   return two_zone_view(mix, zones, c.inside);
 }
 
-void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoints& out) const noexcept {
+template <bool kHeights, bool kTwoZones>
+void ContactTable::touching(Side side, double y, double roll, TouchingPoints& out) const noexcept {
   const Cell c = cell(side, y, roll);
-  const std::size_t zones = this->zones(side);
+  // The flange and the tread alone (the common case) known at compile time: the loops unrolled.
+  const std::size_t zones = kTwoZones ? 2 : this->zones(side);
   const double w00 = (1 - c.u) * (1 - c.v), w01 = (1 - c.u) * c.v, w10 = c.u * (1 - c.v), w11 = c.u * c.v;
   // Per zone: a contact of its own at every node that weighs in, or at none of the four.
-  bool everywhere[kMaxContactZones], nowhere[kMaxContactZones];
+  bool everywhere[kMaxContactZones]{}, nowhere[kMaxContactZones]{};  // (set for the first `zones`)
   double mix[kMaxContactZones * kPoint];
   for (std::size_t z = 0, o = 9; z < zones; ++z, o += kPoint) {
     everywhere[z] = w00 * c.n00[o] + w01 * c.n01[o] + w10 * c.n10[o] + w11 * c.n11[o] > 1 - 1e-9;
@@ -229,6 +255,10 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
   }
   out.count = 0;
   out.inside = c.inside;
+  if constexpr (kHeights) {
+    out.cell_[0] = c.n00, out.cell_[1] = c.n01, out.cell_[2] = c.n10, out.cell_[3] = c.n11;
+    out.u_ = c.u, out.v_ = c.v, out.hy_ = grid_.lateral_step, out.hp_ = grid_.roll_step;
+  }
   // Where no two neighbouring zones can share a contact in this cell (the common case), every zone
   // that is a contact somewhere in it counts: interpolated in place.
   const auto shared = [&](std::size_t z, std::size_t o) {
@@ -237,11 +267,19 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
   };
   bool any_shared = false;
   for (std::size_t z = 0; z + 1 < zones; ++z) any_shared |= shared(z, z + 1);
-  // Zone z's point interpolated into `to`, its first `fields` fields.
+  // Zone z's point interpolated into `to`, its first `fields` fields; for kHeights its height and
+  // (of those fields) its barriers alone, and the height's terms kept for complete() in fields 1–4.
   const auto at = [&](std::size_t z, double* to, std::size_t fields = kPoint) {
     const std::size_t o = z * kPoint;
-    interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step, to,
-                      fields);
+    if constexpr (kHeights) {
+      interpolate_linear(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, field::barrier_flange_side, fields);
+      const HeightTerms h = height_terms(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.v, grid_.roll_step);
+      to[0] = height(h, c.u, grid_.lateral_step);
+      to[1] = h.e0, to[2] = h.e1, to[3] = h.d0, to[4] = h.d1;
+    } else {
+      interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step, to,
+                        fields);
+    }
   };
   if (!any_shared) {
     // With the flange and the tread alone, no barriers to interpolate (no tread points to join).
@@ -250,6 +288,7 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
       if (!nowhere[z]) {
         at(z, out.fields[out.count], fields);
         if (fields < kPoint) out.fields[out.count][19] = out.fields[out.count][20] = 0;
+        out.pending_[out.count] = kHeights;
         out.zone[out.count++] = z;
       }
     if (out.count > 0) return;
@@ -257,6 +296,17 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
   for (std::size_t z = 0; z < zones; ++z)
     if (!nowhere[z]) at(z, mix + z * kPoint);
   const auto dz = [&](std::size_t z) { return mix[z * kPoint]; };
+  // Zone z's point (as interpolated into mix) into `to`.
+  const auto take = [&](std::size_t z, double* to) {
+    const double* from = mix + z * kPoint;
+    if constexpr (kHeights) {
+      std::copy(from, from + 5, to);
+      to[field::barrier_flange_side] = from[field::barrier_flange_side];
+      to[field::barrier_field_side] = from[field::barrier_field_side];
+    } else {
+      std::copy(from, from + kPoint, to);
+    }
+  };
   for (std::size_t z = 0; z < zones; ++z) {
     if (nowhere[z]) continue;
     // Left out if a neighbour shares the contact within the cell and touches first: the flange and
@@ -266,7 +316,8 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
     // (At equal heights the higher zone stays: the tread before the flange.)
     const auto later = [&](std::size_t o) { return shared(z, o) && (dz(o) > dz(z) || (dz(o) == dz(z) && o > z)); };
     if ((z > 0 && later(z - 1)) || (z + 1 < zones && later(z + 1))) continue;
-    std::copy(mix + z * kPoint, mix + (z + 1) * kPoint, out.fields[out.count]);
+    take(z, out.fields[out.count]);
+    out.pending_[out.count] = kHeights;
     out.zone[out.count++] = z;
   }
   if (out.count == 0) {  // no zone a contact anywhere in the cell: the deepest tread zone's point
@@ -275,10 +326,36 @@ void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoi
       at(z, mix + z * kPoint);
       if (dz(z) > dz(best)) best = z;
     }
-    std::copy(mix + best * kPoint, mix + (best + 1) * kPoint, out.fields[0]);
+    take(best, out.fields[0]);
+    out.pending_[0] = kHeights;
     out.zone[0] = best;
     out.count = 1;
   }
+}
+
+void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoints& out) const noexcept {
+  if (zones(side) == 2)
+    touching<false, true>(side, y, roll, out);
+  else
+    touching<false, false>(side, y, roll, out);
+}
+
+void ContactTable::lookup_heights(Side side, double y, double roll, TouchingPoints& out) const noexcept {
+  if (zones(side) == 2)
+    touching<true, true>(side, y, roll, out);
+  else
+    touching<true, false>(side, y, roll, out);
+}
+
+void TouchingPoints::complete(std::size_t k) noexcept {
+  if (!pending_[k]) return;
+  const std::size_t o = zone[k] * kPoint;
+  const double *n00 = cell_[0] + o, *n01 = cell_[1] + o, *n10 = cell_[2] + o, *n11 = cell_[3] + o;
+  double* to = fields[k];
+  const HeightTerms h{to[1], to[2], to[3], to[4]};
+  interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, field::dz_dy);
+  height_slopes(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to);
+  pending_[k] = false;
 }
 
 }  // namespace hstdyn::contact

@@ -71,15 +71,16 @@ SpatialWheelRail::Result SpatialWheelRail::evaluate(double t, const Data& d, dou
   const double y_rel = qq[kY] - yr, roll = qq[kRoll];
   const double W = spin_ + vv[kPitch];  // the spin and its perturbation (zero where pitch is locked)
   contact::TouchingPoints c;
-  s_.table->lookup_touching(s_.side, y_rel, roll, c);
+  s_.table->lookup_heights(s_.side, y_rel, roll, c);
 
+  namespace field = contact::field;
   Result r;
   const Vec3 omega(vv[kRoll] - W * qq[kYaw], W, W * qq[kRoll] + vv[kYaw]);
   const Vec3 vc(V + vv[kX], vv[kY], vv[kZ]);
   double fn = 0, flange_fn = 0, n_max = -1;
   contact::Creepage cr_max;
   contact::CreepForce cf_max;
-  contact::TablePoint p_max;
+  std::size_t k_max = 0;  // the point carrying the larger normal force (while n_max ≥ 0)
   // The tread's points' geometry weighted by their loads: where two parts of the tread share the
   // load, the contact's centre moves as the load passes, without the jump of the larger one's.
   double tread_n = 0, tread_geo[4] = {0, 0, 0, 0};
@@ -101,14 +102,15 @@ SpatialWheelRail::Result SpatialWheelRail::evaluate(double t, const Data& d, dou
     if (c.zone[k] == 0) order[n_order++] = k;
   for (std::size_t i = 0; i < n_order; ++i) {
     const std::size_t k = order[i];
-    const contact::TablePoint p = c.point(k);
-    const contact::ContactPoint& g = p.geometry;
     const double delta_v = compression[k];
     if (!(delta_v > 0)) continue;
+    c.complete(k);  // a point that touches: its fields, read in place
+    const double* g = c.fields[k];
+    const double dz_dy = g[field::dz_dy];
     // tan γ = ∂dz/∂Y (the envelope theorem): the normal of the interpolated height itself, one
     // square root instead of a sine and a cosine.
-    const double cg = 1 / std::sqrt(1 + g.dz_dy * g.dz_dy), sgm = g.dz_dy * cg;
-    const auto [A, B] = contact::clamped_curvatures(g);
+    const double cg = 1 / std::sqrt(1 + dz_dy * dz_dy), sgm = dz_dy * cg;
+    const auto [A, B] = contact::clamped_curvatures(g[field::curv_x], g[field::curv_y]);
     double N = 0, P = 0;
     if (s_.normal_law == ContactSettings::NormalLaw::constant) {
       P = delta_v * std::sqrt(delta_v) * inv_G15_;
@@ -116,21 +118,21 @@ SpatialWheelRail::Result SpatialWheelRail::evaluate(double t, const Data& d, dou
       r.energy += 0.4 * P * delta_v;
     } else {
       const double delta_n = delta_v * cg;
-      N = contact::hertz_force(p.hertz, A, B, delta_n, e_star_);
+      N = contact::hertz_force({g[field::m_x], g[field::m_y], g[field::r_delta]}, A, B, delta_n, e_star_);
       P = N * cg;
       r.energy += 0.4 * N * delta_n;
     }
     if (!(N > 0)) continue;
     r.force.z() += P;
-    r.force.y() -= sg * P * g.dz_dy;
-    r.moment.x() -= sg * P * g.dz_droll;
+    r.force.y() -= sg * P * dz_dy;
+    r.moment.x() -= sg * P * g[field::dz_droll];
     fn += N;
     if (c.zone[k] == 0) flange_fn = N;
     // The point from the centre, undeformed: side-frame lateral Y_track − y_side, height below it,
     // and turned with the wheelset's yaw (the tables leave yaw out), so that the yawed wheel's
     // material at the point has no velocity along the normal.
-    const double rho_y = sg * g.y_track - y_rel;
-    const Vec3 rho(-qq[kYaw] * rho_y, rho_y, g.z_track - s_.nominal_radius - g.dz);
+    const double rho_y = sg * g[field::y_track] - y_rel;
+    const Vec3 rho(-qq[kYaw] * rho_y, rho_y, g[field::z_track] - s_.nominal_radius - g[field::dz]);
     const Vec3 n(0, -sg * sgm, cg), tan(0, sg * cg, sgm);
     const Vec3 slip = vc + omega.cross(rho);
     const contact::Creepage cr{slip.x() / V, slip.dot(tan) / V, sg * omega.dot(n) / V};
@@ -138,23 +140,34 @@ SpatialWheelRail::Result SpatialWheelRail::evaluate(double t, const Data& d, dou
     if (s_.creep_law != contact::CreepLaw::none) {
       // The ellipse's semi-axes alone (hertz.hpp: a = m_x c, b = m_y c).
       const double cr3 = std::cbrt(3 * N / (4 * e_star_ * (A + B)));
-      const contact::CreepPatch patch{p.hertz.m_x * cr3, p.hertz.m_y * cr3, N, shear_, s_.friction, p.kalker};
+      const contact::CreepPatch patch{g[field::m_x] * cr3, g[field::m_y] * cr3, N, shear_, s_.friction,
+                                      {g[field::c11], g[field::c22], g[field::c23], g[field::c33]}};
       cf = contact::creep_force(s_.creep_law, patch, cr);
       const Vec3 Ft(cf.fx, cf.fy * tan.y(), cf.fy * tan.z());
       r.force += Ft;
       r.moment += rho.cross(Ft) + (sg * cf.mz) * n;
     }
-    if (N > n_max) n_max = N, cr_max = cr, cf_max = cf, p_max = p, max_on_tread = c.zone[k] > 0;
+    if (N > n_max) n_max = N, cr_max = cr, cf_max = cf, k_max = k, max_on_tread = c.zone[k] > 0;
     if (out && c.zone[k] > 0) {
       tread_n += N;
-      tread_geo[0] += N * g.y_wheel, tread_geo[1] += N * g.y_rail, tread_geo[2] += N * g.radius, tread_geo[3] += N * g.angle;
+      tread_geo[0] += N * g[field::y_wheel], tread_geo[1] += N * g[field::y_rail], tread_geo[2] += N * g[field::radius],
+          tread_geo[3] += N * g[field::angle];
     }
   }
   if (out) {
-    // Touching nowhere, the channels give the tread's point as the tables have it.
-    if (n_max < 0) p_max = c.zone[order[0]] > 0 ? c.point(order[0]) : s_.table->lookup(s_.side, y_rel, roll).tread;
-    const contact::ContactPoint& g = p_max.geometry;
-    double geo[4] = {g.y_wheel, g.y_rail, g.radius, g.angle};
+    double geo[4];
+    const auto geometry_of = [&geo](const double* g) {
+      geo[0] = g[field::y_wheel], geo[1] = g[field::y_rail], geo[2] = g[field::radius], geo[3] = g[field::angle];
+    };
+    if (n_max >= 0) {
+      geometry_of(c.fields[k_max]);
+    } else if (c.zone[order[0]] > 0) {  // touching nowhere: the tread's point as the tables have it
+      c.complete(order[0]);
+      geometry_of(c.fields[order[0]]);
+    } else {
+      const contact::ContactPoint g = s_.table->lookup(s_.side, y_rel, roll).tread.geometry;
+      geo[0] = g.y_wheel, geo[1] = g.y_rail, geo[2] = g.radius, geo[3] = g.angle;
+    }
     if (max_on_tread && tread_n > n_max)  // several tread points
       for (int i = 0; i < 4; ++i) geo[i] = tread_geo[i] / tread_n;
     const double o[kOutputs] = {fn,        r.force.x(), r.force.y(), r.force.z(), cr_max.xi, cr_max.eta,

@@ -17,6 +17,8 @@
 /// bilinearly. The gradients are exact by the envelope theorem (wheel_rail_pair.hpp), so dz is
 /// interpolated to third order where the contact point moves smoothly.
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -91,17 +93,36 @@ inline TablePoint unpack_point(const double* v) {
   return p;
 }
 
+/// The index of each field of a stored point (pack_point, unpack_point).
+namespace field {
+enum : std::size_t {
+  dz, y_wheel, y_rail, y_track, z_track, radius, angle, curv_x, curv_y, separate, m_x, m_y, r_delta, c11, c22, c23,
+  c33, dz_dy, dz_droll, barrier_flange_side, barrier_field_side
+};
+}  // namespace field
+
 /// The points that may touch, for the dynamics: one per zone, each interpolated in its own zone.
-/// Held as the table stores them (only the first `count` written), unpacked on demand.
+/// Held as the table stores them (only the first `count` written), unpacked on demand. From
+/// ContactTable::lookup_heights, only the heights (and the barriers where the tread has several zones;
+/// fields 1–4 hold the height's interpolation terms meanwhile)
+/// until complete(k) interpolates point k's other fields: a point that does not touch needs no more.
 struct TouchingPoints {
   std::size_t count = 0;
   bool inside = true;  ///< (y, φ) lay within the table (otherwise clamped to its edge)
   std::size_t zone[kMaxContactZones];    ///< the point's zone: 0 the flange's, then the tread's
   double fields[kMaxContactZones][21];   ///< per point, ContactTable::kFields doubles
   TablePoint point(std::size_t k) const { return unpack_point(fields[k]); }
-  double dz(std::size_t k) const { return fields[k][0]; }
-  double barrier_flange_side(std::size_t k) const { return fields[k][19]; }
-  double barrier_field_side(std::size_t k) const { return fields[k][20]; }
+  double dz(std::size_t k) const { return fields[k][field::dz]; }
+  double barrier_flange_side(std::size_t k) const { return fields[k][field::barrier_flange_side]; }
+  double barrier_field_side(std::size_t k) const { return fields[k][field::barrier_field_side]; }
+  /// Interpolates point k's fields that the lookup left out (none after lookup_touching); its
+  /// fields are then those lookup_touching gives.
+  void complete(std::size_t k) noexcept;
+
+  // The cell the points lie in, for complete(): its four nodes, the position in it, the steps.
+  const double* cell_[4];
+  double u_, v_, hy_, hp_;
+  bool pending_[kMaxContactZones];  ///< point k's fields beyond the height not yet interpolated
 };
 
 class ContactTable {
@@ -124,6 +145,9 @@ class ContactTable {
   /// barriers, interpolated, are 0 at the nodes where a point is not a contact of its own: see
   /// share_compression).
   void lookup_touching(Side side, double y, double roll, TouchingPoints& out) const noexcept;
+  /// The same points, with their heights alone interpolated (TouchingPoints::complete interpolates
+  /// the rest of a point that touches, the same bits).
+  void lookup_heights(Side side, double y, double roll, TouchingPoints& out) const noexcept;
 
   /// A node, as searched (no interpolation): side frame indices i (lateral), j (roll).
   TableContact node(Side side, std::size_t i, std::size_t j) const noexcept;
@@ -150,6 +174,8 @@ class ContactTable {
   static std::size_t index(Side side) { return side == Side::left ? 0 : 1; }
   struct Cell;
   Cell cell(Side side, double y, double roll) const noexcept;
+  template <bool kHeights, bool kTwoZones>
+  void touching(Side side, double y, double roll, TouchingPoints& out) const noexcept;
   TableContact two_zone_view(const double* zones_fields, std::size_t zones, bool inside) const noexcept;
   TableGrid grid_;
   ContactMaterial material_;
@@ -179,7 +205,12 @@ void share_compression(const TouchingPoints& points, const double* delta, double
 struct RelativeCurvatures {
   double A = 0, B = 0;
 };
-RelativeCurvatures clamped_curvatures(const ContactPoint& g);
+inline constexpr double kMinCurvatureRatio = 1e-3;
+inline RelativeCurvatures clamped_curvatures(double curv_x, double curv_y) {
+  const double A = std::max(curv_x, kMinCurvatureRatio * std::abs(curv_y));
+  return {A, std::max(curv_y, kMinCurvatureRatio * A)};
+}
+inline RelativeCurvatures clamped_curvatures(const ContactPoint& g) { return clamped_curvatures(g.curv_x, g.curv_y); }
 
 /// Hertz's contact at a tabulated point pressed by the normal force N (N ≥ 0).
 HertzContact point_hertz(const TablePoint& p, double N, const ContactMaterial& material);
