@@ -129,15 +129,20 @@ std::pair<double, double> track_contact_span(const VehicleParams& v) {
   return {first, last};
 }
 
-double Model::floor_acceleration(const FloorPoint& p, const double* q, const double* accel, const Vec3& f0,
-                                 int c) const {
+Vec3 Model::floor_accelerations(const FloorPoint& p, const double* q, const double* accel, const Vec3& f0) const {
   const Body& b = bodies[static_cast<std::size_t>(p.body)];
   const auto of = [&](const double* v, int k) { return b.index[k] >= 0 ? v[b.index[k]] : 0.0; };
   const Vec3 a(of(accel, kX), of(accel, kY), of(accel, kZ));
   const Vec3 alpha(of(accel, kRoll), of(accel, kPitch), of(accel, kYaw));
   const Vec3 theta(of(q, kRoll), of(q, kPitch), of(q, kYaw));
-  const Vec3 f = a + alpha.cross(p.r) + f0 - theta.cross(f0);
-  return f[c] - (c == kZ ? gravity : 0.0);
+  Vec3 f = a + alpha.cross(p.r) + f0 - theta.cross(f0);
+  f.z() -= gravity;
+  return f;
+}
+
+double Model::floor_acceleration(const FloorPoint& p, const double* q, const double* accel, const Vec3& f0,
+                                 int c) const {
+  return floor_accelerations(p, q, accel, f0)[c];
 }
 
 std::vector<double> car_origins(const Scenario& sc) {

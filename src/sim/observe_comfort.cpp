@@ -49,9 +49,8 @@ class Comfort final : public RunObserver {
     const int n = m_.nq;
     for (std::size_t p = 0; p < points_.size(); ++p) {
       const auto& fp = m_.floor_points[p];
-      const auto a = [&](int c) {
-        return moves(fp, c) ? m_.floor_acceleration(fp, s.y.data(), s.ydot.data() + n, s.floor_f0, c) : 0.0;
-      };
+      const Vec3 f = m_.floor_accelerations(fp, s.y.data(), s.ydot.data() + n, s.floor_f0);
+      const auto a = [&](int c) { return moves(fp, c) ? f[c] : 0.0; };
       points_[p].add(a(kZ), a(kY), a(kX));
     }
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -60,9 +60,13 @@ class RunningSafety final : public RunObserver {
     }
     if (forces_) forces_->add(y_.data(), q_.data(), arc_.data());
     for (Wheelset& ws : wheelsets_) ws.safety.add(y_[ws.left], y_[ws.right]);
+    // A point's axes follow each other in body_: its kinematics once for them all.
+    Vec3 a = Vec3::Zero();
     for (std::size_t k = 0; k < body_.size(); ++k) {
       const BodyAxis& b = body_[k];
-      a_[k] = m_.floor_acceleration(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0, b.axis);
+      if (k == 0 || b.point != body_[k - 1].point)
+        a = m_.floor_accelerations(m_.floor_points[b.point], s.y.data(), s.ydot.data() + m_.nq, s.floor_f0);
+      a_[k] = a[b.axis];
     }
     if (band_) band_->add(a_.data());
     if (outside) ++outside_;

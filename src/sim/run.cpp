@@ -66,6 +66,9 @@ void Run::emit(double t) {
   for (const auto& o : observers_) o->sample(s);
   const auto& channels = sim_.channels();
   const Eigen::VectorXd& q0 = sim_.statics().q;
+  // A floor point's kinematics once for the axes of it that follow each other among the channels.
+  int floor_point = -1;
+  Vec3 floor_a = Vec3::Zero();
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const Channel& ch = channels[c];
     switch (ch.kind) {
@@ -74,8 +77,12 @@ void Run::emit(double t) {
       case Channel::Kind::acceleration: values_[c] = ydot_[n + ch.index]; break;
       case Channel::Kind::output: values_[c] = d_.outputs[ch.index]; break;
       case Channel::Kind::floor:
-        values_[c] = m.floor_acceleration(m.floor_points[static_cast<std::size_t>(ch.index)], y_.data(),
-                                          ydot_.data() + n, f0, ch.axis);
+        if (ch.index != floor_point) {
+          floor_point = ch.index;
+          floor_a = m.floor_accelerations(m.floor_points[static_cast<std::size_t>(ch.index)], y_.data(),
+                                          ydot_.data() + n, f0);
+        }
+        values_[c] = floor_a[ch.axis];
         break;
     }
   }

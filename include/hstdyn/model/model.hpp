@@ -111,6 +111,8 @@ class Model {
   /// leaves uncompensated. q and accel: the active coordinates and their accelerations, in order;
   /// the body's locked coordinates contribute nothing.
   double floor_acceleration(const FloorPoint& p, const double* q, const double* accel, const Vec3& f0, int c) const;
+  /// The same along all three axes (x, y, z) at once, for a point whose several axes are read.
+  Vec3 floor_accelerations(const FloorPoint& p, const double* q, const double* accel, const Vec3& f0) const;
 
   /// A train's cars, front first (one for a single vehicle): car c's bodies are bodies[first_body,
   /// end_body), its names carry `prefix` (empty for car 1, "car2_" for car 2: docs/channels.md), and
