@@ -49,11 +49,27 @@ CreepPatch point_creep_patch(const TablePoint& p, const HertzContact& h, double 
 
 void pack_point(const TablePoint& p, double* o) {
   const ContactPoint& g = p.geometry;
-  const double v[kPoint] = {g.dz, g.y_wheel, g.y_rail, g.y_track, g.z_track, g.radius, g.angle, g.curv_x,
-                            g.curv_y, g.separate ? 1.0 : 0.0, p.hertz.m_x, p.hertz.m_y, p.hertz.r_delta,
-                            p.kalker.c11, p.kalker.c22, p.kalker.c23, p.kalker.c33, g.dz_dy, g.dz_droll,
-                            std::min(g.barrier_flange_side, kNoBarrier), std::min(g.barrier_field_side, kNoBarrier)};
-  std::copy(v, v + kPoint, o);
+  o[field::dz] = g.dz;
+  o[field::y_wheel] = g.y_wheel;
+  o[field::y_rail] = g.y_rail;
+  o[field::y_track] = g.y_track;
+  o[field::z_track] = g.z_track;
+  o[field::radius] = g.radius;
+  o[field::angle] = g.angle;
+  o[field::curv_x] = g.curv_x;
+  o[field::curv_y] = g.curv_y;
+  o[field::separate] = g.separate ? 1.0 : 0.0;
+  o[field::m_x] = p.hertz.m_x;
+  o[field::m_y] = p.hertz.m_y;
+  o[field::r_delta] = p.hertz.r_delta;
+  o[field::c11] = p.kalker.c11;
+  o[field::c22] = p.kalker.c22;
+  o[field::c23] = p.kalker.c23;
+  o[field::c33] = p.kalker.c33;
+  o[field::dz_dy] = g.dz_dy;
+  o[field::dz_droll] = g.dz_droll;
+  o[field::barrier_flange_side] = std::min(g.barrier_flange_side, kNoBarrier);
+  o[field::barrier_field_side] = std::min(g.barrier_field_side, kNoBarrier);
 }
 
 
@@ -169,8 +185,8 @@ struct HeightTerms {
 [[gnu::always_inline]] inline HeightTerms height_terms(const double* n00, const double* n01, const double* n10,
                                                        const double* n11, double v, double hp) {
   const double g1 = v * v * (3 - 2 * v), g0 = 1 - g1;
-  return {hermite(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp), hermite(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp),
-          g0 * n00[17] + g1 * n01[17], g0 * n10[17] + g1 * n11[17]};
+  return {hermite(v, n00[field::dz], n00[field::dz_droll] * hp, n01[field::dz], n01[field::dz_droll] * hp), hermite(v, n10[field::dz], n10[field::dz_droll] * hp, n11[field::dz], n11[field::dz_droll] * hp),
+          g0 * n00[field::dz_dy] + g1 * n01[field::dz_dy], g0 * n10[field::dz_dy] + g1 * n11[field::dz_dy]};
 }
 [[gnu::always_inline]] inline double height(const HeightTerms& h, double u, double hy) {
   return hermite(u, h.e0, h.d0 * hy, h.e1, h.d1 * hy);
@@ -180,11 +196,11 @@ struct HeightTerms {
                                                  const double* n11, const HeightTerms& h, double u, double v,
                                                  double hy, double hp, double* mix) {
   const double dg1 = 6 * v * (1 - v);
-  const double de0 = hermite_slope(v, n00[0], n00[18] * hp, n01[0], n01[18] * hp);
-  const double de1 = hermite_slope(v, n10[0], n10[18] * hp, n11[0], n11[18] * hp);
-  const double dd0 = dg1 * (n01[17] - n00[17]), dd1 = dg1 * (n11[17] - n10[17]);
-  mix[17] = hermite_slope(u, h.e0, h.d0 * hy, h.e1, h.d1 * hy) / hy;
-  mix[18] = hermite(u, de0, dd0 * hy, de1, dd1 * hy) / hp;
+  const double de0 = hermite_slope(v, n00[field::dz], n00[field::dz_droll] * hp, n01[field::dz], n01[field::dz_droll] * hp);
+  const double de1 = hermite_slope(v, n10[field::dz], n10[field::dz_droll] * hp, n11[field::dz], n11[field::dz_droll] * hp);
+  const double dd0 = dg1 * (n01[field::dz_dy] - n00[field::dz_dy]), dd1 = dg1 * (n11[field::dz_dy] - n10[field::dz_dy]);
+  mix[field::dz_dy] = hermite_slope(u, h.e0, h.d0 * hy, h.e1, h.d1 * hy) / hy;
+  mix[field::dz_droll] = hermite(u, de0, dd0 * hy, de1, dd1 * hy) / hp;
 }
 
 // Fields [from, to) bilinearly (the table's nodes and the point apart).
@@ -203,7 +219,7 @@ struct HeightTerms {
   interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
   interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
   const HeightTerms h = height_terms(n00, n01, n10, n11, v, hp);
-  mix[0] = height(h, u, hy);
+  mix[field::dz] = height(h, u, hy);
   height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
 }
 
@@ -249,7 +265,7 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
   // Per zone: a contact of its own at every node that weighs in, or at none of the four.
   bool everywhere[kMaxContactZones]{}, nowhere[kMaxContactZones]{};  // (set for the first `zones`)
   double mix[kMaxContactZones * kPoint];
-  for (std::size_t z = 0, o = 9; z < zones; ++z, o += kPoint) {
+  for (std::size_t z = 0, o = field::separate; z < zones; ++z, o += kPoint) {
     everywhere[z] = w00 * c.n00[o] + w01 * c.n01[o] + w10 * c.n10[o] + w11 * c.n11[o] > 1 - 1e-9;
     nowhere[z] = c.n00[o] < 0.5 && c.n01[o] < 0.5 && c.n10[o] < 0.5 && c.n11[o] < 0.5;
   }
@@ -287,7 +303,7 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
     for (std::size_t z = 0; z < zones; ++z)
       if (!nowhere[z]) {
         at(z, out.fields[out.count], fields);
-        if (fields < kPoint) out.fields[out.count][19] = out.fields[out.count][20] = 0;
+        if (fields < kPoint) out.fields[out.count][field::barrier_flange_side] = out.fields[out.count][field::barrier_field_side] = 0;
         out.pending_[out.count] = kHeights;
         out.zone[out.count++] = z;
       }

@@ -69,30 +69,6 @@ struct TableContact {
   }
 };
 
-/// The fields of a point as stored (and back); the order of the table's layout.
-void pack_point(const TablePoint& p, double* out);
-inline TablePoint unpack_point(const double* v) {
-  TablePoint p;
-  ContactPoint& g = p.geometry;
-  g.dz = v[0];
-  g.y_wheel = v[1];
-  g.y_rail = v[2];
-  g.y_track = v[3];
-  g.z_track = v[4];
-  g.radius = v[5];
-  g.angle = v[6];
-  g.curv_x = v[7];
-  g.curv_y = v[8];
-  g.separate = v[9] > 1 - 1e-9;
-  p.hertz = {v[10], v[11], v[12]};
-  p.kalker = {v[13], v[14], v[15], v[16]};
-  g.dz_dy = v[17];
-  g.dz_droll = v[18];
-  g.barrier_flange_side = v[19];
-  g.barrier_field_side = v[20];
-  return p;
-}
-
 /// The index of each field of a stored point (pack_point, unpack_point).
 namespace field {
 enum : std::size_t {
@@ -100,6 +76,30 @@ enum : std::size_t {
   c33, dz_dy, dz_droll, barrier_flange_side, barrier_field_side
 };
 }  // namespace field
+
+/// The fields of a point as stored (and back); the order of the table's layout.
+void pack_point(const TablePoint& p, double* out);
+inline TablePoint unpack_point(const double* v) {
+  TablePoint p;
+  ContactPoint& g = p.geometry;
+  g.dz = v[field::dz];
+  g.y_wheel = v[field::y_wheel];
+  g.y_rail = v[field::y_rail];
+  g.y_track = v[field::y_track];
+  g.z_track = v[field::z_track];
+  g.radius = v[field::radius];
+  g.angle = v[field::angle];
+  g.curv_x = v[field::curv_x];
+  g.curv_y = v[field::curv_y];
+  g.separate = v[field::separate] > 1 - 1e-9;
+  p.hertz = {v[field::m_x], v[field::m_y], v[field::r_delta]};
+  p.kalker = {v[field::c11], v[field::c22], v[field::c23], v[field::c33]};
+  g.dz_dy = v[field::dz_dy];
+  g.dz_droll = v[field::dz_droll];
+  g.barrier_flange_side = v[field::barrier_flange_side];
+  g.barrier_field_side = v[field::barrier_field_side];
+  return p;
+}
 
 /// The points that may touch, for the dynamics: one per zone, each interpolated in its own zone.
 /// Held as the table stores them (only the first `count` written), unpacked on demand. From
@@ -119,6 +119,8 @@ struct TouchingPoints {
   /// fields are then those lookup_touching gives.
   void complete(std::size_t k) noexcept;
 
+ private:
+  friend class ContactTable;
   // The cell the points lie in, for complete(): its four nodes, the position in it, the steps.
   const double* cell_[4];
   double u_, v_, hy_, hp_;
