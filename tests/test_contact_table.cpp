@@ -168,6 +168,54 @@ TEST(ContactTable, HeightsLookupCompletesToTheTouchingLookup) {
   }
 }
 
+// A split table (multi) interpolates a point's curvatures, Kalker coefficients, height gradients and
+// barriers through monotone slopes: along a lateral grid line the interpolant takes the nodes' values,
+// stays between each two neighbours' (Fritsch and Butland's slopes allow no overshoot), and its slope
+// is continuous across the nodes (a bilinear interpolant's jumps from one difference to the next).
+TEST(ContactTable, SplitTablesInterpolateMonotoneAndSmooth) {
+  const Tables t = build({"contact.back_to_back_mm=1353", "contact.points=multi"});
+  const ContactTable& tab = *t.table;
+  ASSERT_GT(tab.zones(Side::left), 2u);
+  // Zone z's field f at (y, φ) on the left wheel, if the zone's point counts there.
+  const auto value = [&](std::size_t z, std::size_t f, double y, double phi, double& out) {
+    TouchingPoints p;
+    tab.lookup_touching(Side::left, y, phi, p);
+    for (std::size_t k = 0; k < p.count; ++k)
+      if (p.zone[k] == z) return out = p.fields[k][f], true;
+    return false;
+  };
+  const double dy = tab.grid().lateral_step;
+  int between = 0, smooth = 0, kinked = 0;
+  for (std::size_t f : {field::curv_y, field::c22, field::dz_dy, field::barrier_field_side})
+    for (std::size_t j : {std::size_t{5}, tab.roll_nodes() / 2, tab.roll_nodes() - 6})
+      for (std::size_t z = 0; z < tab.zones(Side::left); ++z)
+        for (std::size_t i = 1; i + 2 < tab.lateral_nodes(); ++i) {
+          const double phi = tab.roll(j), y0 = tab.lateral(i - 1), y1 = tab.lateral(i), y2 = tab.lateral(i + 1);
+          double f0, f1, f2, mid, left, right;
+          const double h = 1e-3 * dy;
+          if (!value(z, f, y0, phi, f0) || !value(z, f, y1, phi, f1) || !value(z, f, y2, phi, f2) ||
+              !value(z, f, y1 + 0.5 * dy, phi, mid) || !value(z, f, y1 - h, phi, left) ||
+              !value(z, f, y1 + h, phi, right))
+            continue;
+          const double scale = std::abs(f0) + std::abs(f1) + std::abs(f2) + 1e-300;
+          EXPECT_GE(mid, std::min(f1, f2) - 1e-12 * scale) << "field " << f << " zone " << z << " at " << y1;
+          EXPECT_LE(mid, std::max(f1, f2) + 1e-12 * scale) << "field " << f << " zone " << z << " at " << y1;
+          ++between;
+          const double d0 = f1 - f0, d1 = f2 - f1;  // per step, the bilinear's slopes either side
+          if (!(std::abs(d1 - d0) > 0.2 * (std::abs(d0) + std::abs(d1)) && std::abs(d1 - d0) > 1e-9 * scale))
+            continue;
+          ++kinked;
+          const double s_left = (f1 - left) / h * dy, s_right = (right - f1) / h * dy;
+          EXPECT_LT(std::abs(s_right - s_left), 0.02 * (std::abs(d0) + std::abs(d1)))
+              << "field " << f << " zone " << z << " at " << y1 << ": " << s_left << " " << s_right;
+          smooth += std::abs(s_right - s_left) < 0.02 * (std::abs(d0) + std::abs(d1));
+        }
+  std::printf("%d cells between their nodes, %d nodes where a bilinear interpolant kinks, %d of them smooth\n",
+              between, kinked, smooth);
+  EXPECT_GT(between, 1000);
+  EXPECT_GT(kinked, 50);
+}
+
 TEST(ContactTable, InterpolationStaysCloseToTheSearch) {
   // At the centres of the default grid's cells (0.1 mm, 1 mrad; every other cell), each point's
   // interpolated height against the search, where the point is a separate contact at the centre and

@@ -3,7 +3,8 @@
 // zones the split leaves; the compression a point carries follows its closed forms (apart, joined
 // over a low barrier, fading into a shoulder); and in the curve where one point per zone chattered
 // (R 7000 m, 150 mm cant, 350 km/h, smooth track) the contacts and loads stay steady. The static
-// solve reaches ordinary curves of the CRH-like car.
+// solve reaches ordinary curves of the CRH-like car, with one point per zone and with the multi-point
+// contact at the tables' steps.
 
 #include <gtest/gtest.h>
 
@@ -119,7 +120,7 @@ TEST(ShareCompression, ClosedForms) {
     share_compression(c, d, out);
     EXPECT_NEAR(std::pow(out[0], 1.5) + std::pow(out[1], 1.5), std::pow(80e-6, 1.5), 1e-6 * std::pow(80e-6, 1.5));
   }
-  // The flange's zone is never joined to the tread's: both bear their own.
+  // Unless the table is split, the flange's zone is not joined to the tread's: both bear their own.
   {
     TouchingPoints c = two_tread_points(5e-6, 5e-6);
     c.zone[0] = 0;
@@ -128,6 +129,12 @@ TEST(ShareCompression, ClosedForms) {
     share_compression(c, d, out);
     EXPECT_DOUBLE_EQ(out[0], 70e-6);
     EXPECT_DOUBLE_EQ(out[1], 60e-6);
+    // Split, they join over their barriers as two parts of the tread do: own parts at the barriers,
+    // the approach beyond them, e = 60 µm, shared equally under equal barriers.
+    c.split = true;
+    share_compression(c, d, out);
+    EXPECT_NEAR(out[0], 5e-6 + std::cbrt(0.25) * 60e-6, 1e-18);
+    EXPECT_NEAR(out[1], 5e-6 + std::cbrt(0.25) * 60e-6, 1e-18);
   }
 }
 
@@ -187,6 +194,53 @@ TEST(MultiPointContact, StaticsConvergeOnOrdinaryCurves) {
     } catch (const SolverError& e) {
       ADD_FAILURE() << "R " << c.radius_m << " m at " << c.speed_kmh << " km/h: " << e.what();
     }
+  }
+}
+
+// The same with the multi-point contact, at the tables' default lateral step and a fine one, on
+// the curves: R 5000 m at 250 km/h, 3000 m at 190, 500 m at 80, 150 m at 40 (no cant, each
+// under 1 m/s² uncompensated) and 7000 m with 150 mm of cant at 350 km/h (where the tread's contact
+// jumps). Each converges, with every wheel within its tables, and the leading wheelset of each bogie
+// shifts toward the outer rail.
+TEST(MultiPointContact, StaticsConvergeOnTheCurvesAtTheTablesSteps) {
+  struct Curve {
+    double radius_m, speed_kmh, cant_mm;
+  };
+  for (const char* step : {"0.1", "0.02"})
+    for (const Curve& c : {Curve{5000, 250, 0}, Curve{3000, 190, 0}, Curve{500, 80, 0}, Curve{150, 40, 0},
+                           Curve{7000, 350, 150}}) {
+      const Scenario sc = test::full3d({"contact.points=multi", std::string("contact.lateral_step_mm=") + step,
+                                        "curve.radius_m=" + std::to_string(c.radius_m),
+                                        "curve.cant_mm=" + std::to_string(c.cant_mm),
+                                        "speed_kmh=" + std::to_string(c.speed_kmh), "duration_s=0.01"});
+      const std::string what = "R " + std::to_string(c.radius_m) + " m at " + std::to_string(c.speed_kmh) +
+                               " km/h, step " + step + " mm";
+      try {
+        const Simulation sim = make_simulation(sc);
+        for (const char* ws : {"wheelset1", "wheelset3"}) {
+          const int y = test::coord(sim.model(), ws, kY);
+          ASSERT_GE(y, 0);
+          std::printf("%s: %s at %+.3f mm\n", what.c_str(), ws, sim.statics().q[y] * 1e3);
+          EXPECT_LT(sim.statics().q[y], 0) << what << ", " << ws;
+        }
+      } catch (const SolverError& e) {
+        ADD_FAILURE() << what << ": " << e.what();
+      }
+    }
+}
+
+// An equilibrium the tables cannot hold is refused, not balanced on forces clamped at their edge: in
+// R 150 m at 40 km/h the leading wheelsets, in flange contact on the outer rail, roll against their
+// rails by more than 0.5 mrad, so with tables of ±0.5 mrad the solve fails and says why.
+TEST(MultiPointContact, StaticsRefuseAnEquilibriumBeyondTheTables) {
+  const Scenario sc = test::full3d({"contact.points=multi", "contact.roll_range_mrad=0.5", "contact.roll_step_mrad=0.1",
+                                    "curve.radius_m=150", "speed_kmh=40", "duration_s=0.01"});
+  try {
+    const Simulation sim = make_simulation(sc);
+    ADD_FAILURE() << "converged with wheelset 1 at roll "
+                  << sim.statics().q[test::coord(sim.model(), "wheelset1", kRoll)] * 1e3 << " mrad";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond the contact tables"), std::string::npos) << e.what();
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <thread>
 
 #include "message_format.hpp"
@@ -16,6 +17,29 @@ constexpr std::size_t kPoint = ContactTable::kFields;
 constexpr double kNoBarrier = 1.0;
 // The lateral step of the scan that finds the zones, m (contact_zones.hpp), at most.
 constexpr double kZoneScanStep = 1e-4;
+// The fields a split table interpolates through monotone slopes (contact_table.hpp).
+// The barriers last: the heights' lookup interpolates them alone (kSmoothBarriers on).
+constexpr std::size_t kSmooth[] = {field::curv_x,   field::curv_y,   field::m_x,   field::m_y,
+                                   field::r_delta,  field::c11,      field::c22,   field::c23,
+                                   field::c33,      field::dz_dy,    field::dz_droll, field::barrier_flange_side,
+                                   field::barrier_field_side};
+constexpr std::size_t kSmoothFields = std::size(kSmooth);
+constexpr std::size_t kSmoothBarriers = kSmoothFields - 2;
+constexpr std::size_t kSlopes = 2 * kSmoothFields;  // per zone: ∂/∂i, ∂/∂j of each
+
+// Fritsch and Butland's slope at a node between differences d0 (from the node before) and d1 (to
+// the one after): their harmonic mean where they agree in sign, else 0 (an extremum stays at the node).
+double monotone_slope(double d0, double d1) { return d0 * d1 > 0 ? 2 * d0 * d1 / (d0 + d1) : 0.0; }
+
+// The slope along a grid line of n values at index i, a stride apart: at the ends, the difference to
+// the neighbour.
+double line_slope(const double* at, std::size_t i, std::size_t n, std::size_t stride) {
+  if (n < 2) return 0;
+  const double x = at[0];
+  if (i == 0) return at[stride] - x;
+  const double before = x - *(at - stride);
+  return i + 1 == n ? before : monotone_slope(before, at[stride] - x);
+}
 
 // The number of nodes from −range to range, as a double (so that an absurd ratio cannot overflow an
 // integer before it is refused).
@@ -108,10 +132,24 @@ std::shared_ptr<const ContactTable> ContactTable::build(const WheelRailPair& lef
       d.assign(t->ny_ * t->nphi_ * row, 0.0);
       for (std::size_t i = 0; i < t->ny_; ++i)
         for (std::size_t j = 0; j < t->nphi_; ++j) {
-          const std::vector<ContactPoint> c = pair.search_zones(t->lateral(i), t->roll(j), starts);
+          const std::vector<ContactPoint> c = pair.search_zones(t->lateral(i), t->roll(j), starts, grid.split_tread);
           double* out = &d[(i * t->nphi_ + j) * row];
           for (std::size_t z = 0; z < c.size(); ++z) pack_point(tabulate(c[z], material), out + z * kPoint);
         }
+      if (grid.split_tread) {
+        const std::size_t zones = starts.size(), srow = zones * kSlopes;
+        std::vector<double>& sl = t->slopes_[side];
+        sl.assign(t->ny_ * t->nphi_ * srow, 0.0);
+        for (std::size_t i = 0; i < t->ny_; ++i)
+          for (std::size_t j = 0; j < t->nphi_; ++j)
+            for (std::size_t z = 0; z < zones; ++z)
+              for (std::size_t q = 0; q < kSmoothFields; ++q) {
+                const double* at = &d[(i * t->nphi_ + j) * row + z * kPoint + kSmooth[q]];
+                double* to = &sl[(i * t->nphi_ + j) * srow + z * kSlopes + 2 * q];
+                to[0] = line_slope(at, i, t->ny_, t->nphi_ * row);
+                to[1] = line_slope(at, j, t->nphi_, row);
+              }
+      }
     } catch (...) {
       errors[side] = std::current_exception();
     }
@@ -140,6 +178,7 @@ TableContact ContactTable::node(Side side, std::size_t i, std::size_t j) const n
 // The four nodes of the cell holding (y, φ) and the position in it.
 struct ContactTable::Cell {
   const double *n00, *n01, *n10, *n11;
+  const double *s00, *s01, *s10, *s11;  // their slopes, null where the table keeps none
   double u, v;
   bool inside;
 };
@@ -157,7 +196,20 @@ struct ContactTable::Cell {
   const std::vector<double>& d = data_[index(side)];
   const std::size_t row = zones(side) * kPoint, stride = nphi_ * row;
   const double* n00 = &d[i * stride + j * row];
-  return {n00, n00 + row, n00 + stride, n00 + stride + row, ty - static_cast<double>(i), tp - static_cast<double>(j),
+  const std::vector<double>& sl = slopes_[index(side)];
+  const double* s00 = nullptr;
+  const std::size_t srow = zones(side) * kSlopes, sstride = nphi_ * srow;
+  if (!sl.empty()) s00 = &sl[i * sstride + j * srow];
+  return {n00,
+          n00 + row,
+          n00 + stride,
+          n00 + stride + row,
+          s00,
+          s00 ? s00 + srow : nullptr,
+          s00 ? s00 + sstride : nullptr,
+          s00 ? s00 + sstride + srow : nullptr,
+          ty - static_cast<double>(i),
+          tp - static_cast<double>(j),
           inside};
 }
 
@@ -212,22 +264,53 @@ struct HeightTerms {
   for (std::size_t f = from; f < to; ++f) mix[f] = w00 * n00[f] + w01 * n01[f] + w10 * n10[f] + w11 * n11[f];
 }
 
+// The fields of kSmooth through their monotone slopes (s.. for the nodes n.., per step), as the
+// height is interpolated through its gradients: overwrites what the bilinear and the height's own
+// derivatives gave.
+struct Slopes {
+  const double *s00, *s01, *s10, *s11;
+};
+[[gnu::always_inline]] inline void interpolate_smooth(const double* n00, const double* n01, const double* n10,
+                                                      const double* n11, const Slopes& s, double u, double v,
+                                                      double* mix, std::size_t from = 0,
+                                                      std::size_t to = kSmoothFields) {
+  const double g1 = v * v * (3 - 2 * v), g0 = 1 - g1;
+  for (std::size_t q = from; q < to; ++q) {
+    const std::size_t f = kSmooth[q], a = 2 * q, b = a + 1;
+    const double e0 = hermite(v, n00[f], s.s00[b], n01[f], s.s01[b]);
+    const double e1 = hermite(v, n10[f], s.s10[b], n11[f], s.s11[b]);
+    mix[f] = hermite(u, e0, g0 * s.s00[a] + g1 * s.s01[a], e1, g0 * s.s10[a] + g1 * s.s11[a]);
+  }
+}
+
 // The point's first `fields` fields (the barriers, 19 and 20, the last).
 [[gnu::always_inline]] inline void interpolate_point(const double* n00, const double* n01, const double* n10,
                                                      const double* n11, double u, double v, double hy, double hp,
-                                                     double* mix, std::size_t fields = kPoint) {
+                                                     double* mix, std::size_t fields, const Slopes& slopes) {
   interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
   interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
   const HeightTerms h = height_terms(n00, n01, n10, n11, v, hp);
   mix[field::dz] = height(h, u, hy);
   height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
+  if (slopes.s00)
+    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, 0,
+                       fields > field::barrier_flange_side ? kSmoothFields : kSmoothBarriers);
+}
+
+// A cell's slopes for zone z, or none.
+Slopes zone_slopes(const double* s00, const double* s01, const double* s10, const double* s11, std::size_t z) {
+  if (!s00) return {nullptr, nullptr, nullptr, nullptr};
+  const std::size_t o = z * kSlopes;
+  return {s00 + o, s01 + o, s10 + o, s11 + o};
 }
 
 }  // namespace
 
 void share_compression(const TouchingPoints& c, const double* delta, double* out) noexcept {
   // A barrier bounds a point's own compression only toward a neighbour that takes the rest.
-  const auto joined = [&](std::size_t k) { return k + 1 < c.count && c.zone[k] > 0 && c.zone[k + 1] == c.zone[k] + 1; };
+  const auto joined = [&](std::size_t k) {
+    return k + 1 < c.count && (c.zone[k] > 0 || c.split) && c.zone[k + 1] == c.zone[k] + 1;
+  };
   for (std::size_t k = 0; k < c.count; ++k) {
     double own = delta[k];
     if (k > 0 && joined(k - 1)) own = std::min(own, c.barrier_flange_side(k));
@@ -252,7 +335,7 @@ TableContact ContactTable::lookup(Side side, double y, double roll) const noexce
   double mix[kMaxContactZones * kPoint];
   for (std::size_t z = 0, o = 0; z < zones; ++z, o += kPoint)
     interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step,
-                      mix + o);
+                      mix + o, kPoint, zone_slopes(c.s00, c.s01, c.s10, c.s11, z));
   return two_zone_view(mix, zones, c.inside);
 }
 
@@ -271,35 +354,44 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
   }
   out.count = 0;
   out.inside = c.inside;
+  out.split = !kTwoZones && grid_.split_tread;  // (two zones compiled apart are never split)
   if constexpr (kHeights) {
     out.cell_[0] = c.n00, out.cell_[1] = c.n01, out.cell_[2] = c.n10, out.cell_[3] = c.n11;
+    if constexpr (kTwoZones)
+      out.slopes_[0] = out.slopes_[1] = out.slopes_[2] = out.slopes_[3] = nullptr;
+    else
+      out.slopes_[0] = c.s00, out.slopes_[1] = c.s01, out.slopes_[2] = c.s10, out.slopes_[3] = c.s11;
     out.u_ = c.u, out.v_ = c.v, out.hy_ = grid_.lateral_step, out.hp_ = grid_.roll_step;
   }
-  // Where no two neighbouring zones can share a contact in this cell (the common case), every zone
-  // that is a contact somewhere in it counts: interpolated in place.
+  // Where no two neighbouring zones can share a contact in this cell (the common case), and in a
+  // split table, every zone that is a contact somewhere in it counts: interpolated in place.
   const auto shared = [&](std::size_t z, std::size_t o) {
     return !nowhere[z] && !nowhere[o] &&
            (z == 0 || o == 0 ? !(everywhere[z] && everywhere[o]) : !everywhere[z] && !everywhere[o]);
   };
   bool any_shared = false;
-  for (std::size_t z = 0; z + 1 < zones; ++z) any_shared |= shared(z, z + 1);
+  if (kTwoZones || !grid_.split_tread)
+    for (std::size_t z = 0; z + 1 < zones; ++z) any_shared |= shared(z, z + 1);
   // Zone z's point interpolated into `to`, its first `fields` fields; for kHeights its height and
   // (of those fields) its barriers alone, and the height's terms kept for complete() in fields 1–4.
   const auto at = [&](std::size_t z, double* to, std::size_t fields = kPoint) {
     const std::size_t o = z * kPoint;
     if constexpr (kHeights) {
       interpolate_linear(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, field::barrier_flange_side, fields);
+      if (!kTwoZones && c.s00)
+        interpolate_smooth(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, zone_slopes(c.s00, c.s01, c.s10, c.s11, z), c.u,
+                           c.v, to, kSmoothBarriers, kSmoothFields);
       const HeightTerms h = height_terms(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.v, grid_.roll_step);
       to[0] = height(h, c.u, grid_.lateral_step);
       to[1] = h.e0, to[2] = h.e1, to[3] = h.d0, to[4] = h.d1;
     } else {
       interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step, to,
-                        fields);
+                        fields, kTwoZones ? Slopes{} : zone_slopes(c.s00, c.s01, c.s10, c.s11, z));
     }
   };
   if (!any_shared) {
-    // With the flange and the tread alone, no barriers to interpolate (no tread points to join).
-    const std::size_t fields = zones > 2 ? kPoint : kPoint - 2;
+    // With the flange and the tread alone and not joined, no barriers to interpolate.
+    const std::size_t fields = kTwoZones ? kPoint - 2 : kPoint;
     for (std::size_t z = 0; z < zones; ++z)
       if (!nowhere[z]) {
         at(z, out.fields[out.count], fields);
@@ -350,14 +442,14 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
 }
 
 void ContactTable::lookup_touching(Side side, double y, double roll, TouchingPoints& out) const noexcept {
-  if (zones(side) == 2)
+  if (zones(side) == 2 && !grid_.split_tread)
     touching<false, true>(side, y, roll, out);
   else
     touching<false, false>(side, y, roll, out);
 }
 
 void ContactTable::lookup_heights(Side side, double y, double roll, TouchingPoints& out) const noexcept {
-  if (zones(side) == 2)
+  if (zones(side) == 2 && !grid_.split_tread)
     touching<true, true>(side, y, roll, out);
   else
     touching<true, false>(side, y, roll, out);
@@ -371,6 +463,9 @@ void TouchingPoints::complete(std::size_t k) noexcept {
   const HeightTerms h{to[1], to[2], to[3], to[4]};
   interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, field::dz_dy);
   height_slopes(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to);
+  if (slopes_[0])
+    interpolate_smooth(n00, n01, n10, n11, zone_slopes(slopes_[0], slopes_[1], slopes_[2], slopes_[3], zone[k]), u_, v_,
+                       to, 0, kSmoothBarriers);
   pending_[k] = false;
 }
 

@@ -65,7 +65,8 @@ WheelContact WheelRailPair::search(double y, double roll) const {
   return out;
 }
 
-std::vector<ContactPoint> WheelRailPair::search_zones(double y, double roll, std::span<const std::size_t> starts) const {
+std::vector<ContactPoint> WheelRailPair::search_zones(double y, double roll, std::span<const std::size_t> starts,
+                                                      bool join_flange) const {
   const double c = std::cos(roll), s = std::sin(roll);
   const double r0 = placement_.nominal_radius;
   const double ymin = rail_.profile.y_min() + rail_dy_, ymax = rail_.profile.y_max() + rail_dy_;
@@ -75,7 +76,7 @@ std::vector<ContactPoint> WheelRailPair::search_zones(double y, double roll, std
   std::vector<double> gmin(zones, kInf);
   std::vector<char> edge(zones, 0);  // the minimum sits next to a sample with no rail below it
   // The gaps themselves are kept where the tread's zones need their barriers.
-  std::vector<double> gaps(zones > 2 ? n : 0, kInf);
+  std::vector<double> gaps(zones > 2 || join_flange ? n : 0, kInf);
   bool last_over = false;
   for (std::size_t zone = 0; zone < zones; ++zone)
     for (std::size_t k = starts[zone], end = zone_end(zone); k < end; ++k) {
@@ -127,14 +128,15 @@ std::vector<ContactPoint> WheelRailPair::search_zones(double y, double roll, std
     p = refine(y, c, s, lo, hi, s_[k]);
     p.separate = k > first && k < last && !edge[z];
   }
-  // The barriers between neighbouring tread zones' minima (the flange's two-point contact with the
-  // tread is the classical one and is left as the two-zone search has it).
-  for (std::size_t z = 1; z < zones; ++z)
+  // The barriers between neighbouring tread zones' minima (unless joined, the flange's two-point
+  // contact with the tread is the classical one and is left as the two-zone search has it).
+  const std::size_t first_joined = join_flange ? 0 : 1;
+  for (std::size_t z = first_joined; z < zones; ++z)
     if (!out[z].separate) out[z].barrier_flange_side = out[z].barrier_field_side = 0;
   // Toward a neighbour whose minimum lies on its zone's edge, the barrier is that edge's height over
   // this minimum: as a minimum fades into a shoulder its barrier and its neighbour's share of the
   // approach beyond it go to zero together (contact_table.hpp, share_compression).
-  for (std::size_t z = 1; z + 1 < zones; ++z) {
+  for (std::size_t z = first_joined; z + 1 < zones; ++z) {
     ContactPoint &a = out[z], &b = out[z + 1];
     if (best[z] == n || best[z + 1] == n || (!a.separate && !b.separate)) continue;
     if (a.separate && b.separate) {

@@ -193,6 +193,15 @@ StaticEquilibrium newton(const std::vector<std::pair<const Model*, double>>& ble
   }
   Data d = make_data(m);
   generalized_force(m, t, q, v, d);
+  // An equilibrium with a wheel beyond its contact tables balances forces clamped at their edge,
+  // not the state's: no equilibrium of the model.
+  for (std::size_t w = 0; w < m.wheels.size(); ++w)
+    if (m.wheels[w]->outside_tables(d))
+      throw SolverError("static equilibrium at t = " + std::to_string(t) + " s: " + m.wheels[w]->name() +
+                        "'s contact lies beyond the contact tables (its wheelset's lateral displacement or roll "
+                        "relative to the rail). Likely cause: contact.lateral_range_mm or contact.roll_range_mrad "
+                        "too small for this curve or cant",
+                        t, "static equilibrium (contact tables)", -1);
   s.q = q;
   s.x = d.x;
   for (const WheelRailContact* w : m.wheels) s.wheel_load.push_back(w->load(d));
@@ -230,8 +239,21 @@ StaticEquilibrium solve_static(const Model& m, double t, const Model& easy, cons
       lambda = next;
       step = std::min(0.25, 2 * step);
     } catch (const SolverError&) {
-      if (step <= kMinStep) throw;
-      step *= 0.5;
+      if (step > kMinStep) {
+        step *= 0.5;
+        continue;
+      }
+      // The path meets a fold (its branch of equilibria turns back before λ = 1): Newton's method on
+      // m alone, from the last state reached and then from the start, may find m's equilibrium on
+      // another branch. Else the path's failure stands.
+      const Eigen::VectorXd* from[] = {&q, &start};
+      for (const Eigen::VectorXd* q0 : from) {
+        try {
+          return newton({{&m, 1.0}}, t, *q0);
+        } catch (const SolverError&) {
+        }
+      }
+      throw;
     }
   }
 }

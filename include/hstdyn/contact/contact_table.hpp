@@ -15,7 +15,15 @@
 /// Interpolation: a point's height dz by the bicubic Hermite polynomial through the four nodes'
 /// values and exact gradients (∂dz/∂y, ∂dz/∂φ; the cross derivative taken as zero), every other field
 /// bilinearly. The gradients are exact by the envelope theorem (wheel_rail_pair.hpp), so dz is
-/// interpolated to third order where the contact point moves smoothly.
+/// interpolated to third order where the contact point moves smoothly. In a table whose tread is split
+/// (`split_tread`, the multi-point contact) the point's curvatures, Hertz shape, Kalker coefficients and
+/// height gradients are interpolated by the same tensor product of cubic Hermite bases through slopes
+/// that keep each grid line monotone between its nodes (Fritsch and Butland, SIAM J. Sci. Stat. Comput.
+/// 5 (1984) 300–304: the harmonic mean of the neighbouring differences where they agree in sign, else
+/// zero): no overshoot, and continuous first derivatives across the cells, so that a Newton solve on the
+/// forces (the statics) meets no kinks at the nodes. (The gradients are then no longer the height
+/// interpolant's own derivatives: they differ from them by the interpolation's error, so that energy
+/// is conserved to that error rather than to round-off.)
 
 #include <algorithm>
 #include <cmath>
@@ -109,6 +117,9 @@ inline TablePoint unpack_point(const double* v) {
 struct TouchingPoints {
   std::size_t count = 0;
   bool inside = true;  ///< (y, φ) lay within the table (otherwise clamped to its edge)
+  /// The table's tread is split (multi): the flange's point joins the first tread zone's by their
+  /// barriers, as two parts of the tread do (share_compression).
+  bool split = false;
   std::size_t zone[kMaxContactZones];    ///< the point's zone: 0 the flange's, then the tread's
   double fields[kMaxContactZones][21];   ///< per point, ContactTable::kFields doubles
   TablePoint point(std::size_t k) const { return unpack_point(fields[k]); }
@@ -121,8 +132,10 @@ struct TouchingPoints {
 
  private:
   friend class ContactTable;
-  // The cell the points lie in, for complete(): its four nodes, the position in it, the steps.
+  // The cell the points lie in, for complete(): its four nodes, their slopes (null where the table
+  // keeps none), the position in it, the steps.
   const double* cell_[4];
+  const double* slopes_[4];
   double u_, v_, hy_, hp_;
   bool pending_[kMaxContactZones];  ///< point k's fields beyond the height not yet interpolated
 };
@@ -139,7 +152,9 @@ class ContactTable {
   /// and roll φ (rad, vehicle frame) relative to that wheel's rail. O(1); no allocation.
   TableContact lookup(Side side, double y, double roll) const noexcept;
   /// For the dynamics, the zones' points that may touch at (y, φ). A zone whose point is a contact
-  /// of its own at no node of the cell is another zone's edge there and is left out. Of two
+  /// of its own at no node of the cell is another zone's edge there and is left out. In a split
+  /// table every other zone's point counts: neighbours share the load by their barriers
+  /// (share_compression), so that it passes from one point to the next without a jump. Otherwise, of two
   /// neighbouring zones that are not both contacts of their own at every node of the cell (for two
   /// parts of the tread: neither of which is), the contact moves from one to the other within the
   /// cell: the one that touches later (the point left on the zone's edge) is left out. Elsewhere every
@@ -186,6 +201,9 @@ class ContactTable {
   double inv_dy_ = 0, inv_dphi_ = 0;
   std::vector<double> zone_start_[2];  ///< per side: each zone's first wheel coordinate, m
   std::vector<double> data_[2];        ///< per side: node-major, [node][zone][field]
+  /// Per side, split tables only: [node][zone][smooth field][2], each smoothly interpolated field's
+  /// monotone slopes per lateral and per roll step (contact_table.cpp's kSmooth).
+  std::vector<double> slopes_[2];
 };
 
 /// The compression c_k (m) each touching point carries, from its own δ_k = dz_k − z (m, vertical,
@@ -196,7 +214,8 @@ class ContactTable {
 /// that under a vanishing barrier two equal ellipses carry what one would at the whole compression.
 /// So a point bears all of δ_k while its patch is apart (exact multi-Hertzian contact); a minimum that
 /// fades into a shoulder (its barrier → 0) lets go of its load continuously; and where two minima
-/// exchange depth, each bears what the other did. (Joined patches are two ellipses, not the one
+/// exchange depth, each bears what the other did. The flange's point and the first tread zone's are
+/// neighbours so only in a split table (TouchingPoints::split). (Joined patches are two ellipses, not the one
 /// non-elliptic patch they form: an approximation where the barrier is low against the compression.
 /// Each point's force is its Hertz force at c_k along its own normal, not the gradient of the sum of
 /// the points' energies: where patches join the contact is not conservative.)

@@ -109,7 +109,10 @@ class WheelRailPair {
   /// @throws ContactSetupError if no tread zone lies over the rail, or the deepest tread point or the
   ///         deepest point of all lies at an end of the rail's data or at the field-side end of the
   ///         wheel's.
-  std::vector<ContactPoint> search_zones(double y, double roll, std::span<const std::size_t> starts) const;
+  /// With `join_flange`, the flange's point has barriers toward the first tread zone's as two tread
+  /// zones' points have (else +∞, the classical two-point contact of flange and tread).
+  std::vector<ContactPoint> search_zones(double y, double roll, std::span<const std::size_t> starts,
+                                         bool join_flange = false) const;
 
   /// The scan: number of samples, the wheel coordinate of sample k (m), the first tread sample.
   std::size_t samples() const { return s_.size(); }

@@ -78,7 +78,7 @@ class SpatialWheelRail final : public WheelRailContact {
   /// field side), N: the Y of Y/Q.
   double outward_lateral(const Data& d) const { return -sign_ * output_slot(d)[2]; }
   /// The contact last computed lay beyond the tables.
-  bool outside_tables(const Data& d) const { return output_slot(d)[16] > 0.5; }
+  bool outside_tables(const Data& d) const override { return output_slot(d)[16] > 0.5; }
   int wheelset() const { return s_.wheelset; }
   contact::Side side() const { return s_.side; }
 

@@ -16,6 +16,9 @@ class WheelRailContact : public ForceElement {
   /// How far below its nominal height (r0 above the rail tops) the centred wheelset's centre sits
   /// under a vertical load `load` (N) on this wheel, m: where the static solve starts.
   virtual double deflection(double load) const = 0;
+  /// The contact last computed into d lay beyond the geometry the law holds (its tables), clamped
+  /// to their edge: forces that do not follow the state.
+  virtual bool outside_tables(const Data&) const { return false; }
 };
 
 }  // namespace hstdyn
