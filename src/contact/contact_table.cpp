@@ -17,15 +17,13 @@ constexpr std::size_t kPoint = ContactTable::kFields;
 constexpr double kNoBarrier = 1.0;
 // The lateral step of the scan that finds the zones, m (contact_zones.hpp), at most.
 constexpr double kZoneScanStep = 1e-4;
-// The fields a split table interpolates through monotone slopes (contact_table.hpp).
-// The barriers last: the heights' lookup interpolates them alone (kSmoothBarriers on).
-constexpr std::size_t kSmooth[] = {field::curv_x,   field::curv_y,   field::m_x,   field::m_y,
-                                   field::r_delta,  field::c11,      field::c22,   field::c23,
-                                   field::c33,      field::dz_dy,    field::dz_droll, field::barrier_flange_side,
-                                   field::barrier_field_side};
-constexpr std::size_t kSmoothFields = std::size(kSmooth);
-constexpr std::size_t kSmoothBarriers = kSmoothFields - 2;
-constexpr std::size_t kSlopes = 2 * kSmoothFields;  // per zone: ∂/∂i, ∂/∂j of each
+// The fields a split table interpolates through monotone slopes (contact_table.hpp): the point's
+// from the curvatures on, contiguous so that their interpolation vectorises; `separate` among them
+// keeps its bilinear rule (its slopes 0, its value set apart).
+constexpr std::size_t kSmoothFirst = field::curv_x;
+constexpr std::size_t kSmoothCount = kPoint - kSmoothFirst;
+constexpr std::size_t kSlopes = 2 * kSmoothCount;  // per zone: each field's ∂/∂i, then each one's ∂/∂j
+static_assert(field::separate > kSmoothFirst && field::barrier_field_side + 1 == kPoint);
 
 // Fritsch and Butland's slope at a node between differences d0 (from the node before) and d1 (to
 // the one after): their harmonic mean where they agree in sign, else 0 (an extremum stays at the node).
@@ -143,11 +141,12 @@ std::shared_ptr<const ContactTable> ContactTable::build(const WheelRailPair& lef
         for (std::size_t i = 0; i < t->ny_; ++i)
           for (std::size_t j = 0; j < t->nphi_; ++j)
             for (std::size_t z = 0; z < zones; ++z)
-              for (std::size_t q = 0; q < kSmoothFields; ++q) {
-                const double* at = &d[(i * t->nphi_ + j) * row + z * kPoint + kSmooth[q]];
-                double* to = &sl[(i * t->nphi_ + j) * srow + z * kSlopes + 2 * q];
+              for (std::size_t f = kSmoothFirst; f < kPoint; ++f) {
+                if (f == field::separate) continue;
+                const double* at = &d[(i * t->nphi_ + j) * row + z * kPoint + f];
+                double* to = &sl[(i * t->nphi_ + j) * srow + z * kSlopes + (f - kSmoothFirst)];
                 to[0] = line_slope(at, i, t->ny_, t->nphi_ * row);
-                to[1] = line_slope(at, j, t->nphi_, row);
+                to[kSmoothCount] = line_slope(at, j, t->nphi_, row);
               }
       }
     } catch (...) {
@@ -264,37 +263,52 @@ struct HeightTerms {
   for (std::size_t f = from; f < to; ++f) mix[f] = w00 * n00[f] + w01 * n01[f] + w10 * n10[f] + w11 * n11[f];
 }
 
-// The fields of kSmooth through their monotone slopes (s.. for the nodes n.., per step), as the
-// height is interpolated through its gradients: overwrites what the bilinear and the height's own
-// derivatives gave.
+// Fields [from, to) of those from kSmoothFirst on through their monotone slopes (s.. for the nodes
+// n.., per step), as the height is interpolated through its gradients: overwrites what the bilinear
+// and the height's own derivatives gave; `separate`, if among them, bilinearly.
 struct Slopes {
   const double *s00, *s01, *s10, *s11;
 };
-[[gnu::always_inline]] inline void interpolate_smooth(const double* n00, const double* n01, const double* n10,
-                                                      const double* n11, const Slopes& s, double u, double v,
-                                                      double* mix, std::size_t from = 0,
-                                                      std::size_t to = kSmoothFields) {
-  const double g1 = v * v * (3 - 2 * v), g0 = 1 - g1;
-  for (std::size_t q = from; q < to; ++q) {
-    const std::size_t f = kSmooth[q], a = 2 * q, b = a + 1;
-    const double e0 = hermite(v, n00[f], s.s00[b], n01[f], s.s01[b]);
-    const double e1 = hermite(v, n10[f], s.s10[b], n11[f], s.s11[b]);
-    mix[f] = hermite(u, e0, g0 * s.s00[a] + g1 * s.s01[a], e1, g0 * s.s10[a] + g1 * s.s11[a]);
+[[gnu::always_inline]] inline void interpolate_smooth(const double* __restrict n00, const double* __restrict n01,
+                                                      const double* __restrict n10, const double* __restrict n11,
+                                                      const Slopes& s, double u, double v, double* __restrict mix,
+                                                      std::size_t from, std::size_t to) {
+  // The cubic Hermite bases at v and at u (hermite()'s weights).
+  const double v2 = v * v, v3 = v2 * v, u2 = u * u, u3 = u2 * u;
+  const double a0 = 2 * v3 - 3 * v2 + 1, a1 = v3 - 2 * v2 + v, a2 = 3 * v2 - 2 * v3, a3 = v3 - v2;
+  const double b0 = 2 * u3 - 3 * u2 + 1, b1 = u3 - 2 * u2 + u, b2 = 3 * u2 - 2 * u3, b3 = u3 - u2;
+  const double* __restrict y00 = s.s00 - kSmoothFirst;  // lateral slopes, by field
+  const double* __restrict y01 = s.s01 - kSmoothFirst;
+  const double* __restrict y10 = s.s10 - kSmoothFirst;
+  const double* __restrict y11 = s.s11 - kSmoothFirst;
+  const double* __restrict p00 = y00 + kSmoothCount;  // roll slopes
+  const double* __restrict p01 = y01 + kSmoothCount;
+  const double* __restrict p10 = y10 + kSmoothCount;
+  const double* __restrict p11 = y11 + kSmoothCount;
+  for (std::size_t f = from; f < to; ++f) {
+    const double e0 = a0 * n00[f] + a1 * p00[f] + a2 * n01[f] + a3 * p01[f];
+    const double e1 = a0 * n10[f] + a1 * p10[f] + a2 * n11[f] + a3 * p11[f];
+    const double d0 = a0 * y00[f] + a2 * y01[f], d1 = a0 * y10[f] + a2 * y11[f];
+    mix[f] = b0 * e0 + b1 * d0 + b2 * e1 + b3 * d1;
   }
+  if (from <= field::separate && field::separate < to)
+    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::separate, field::separate + 1);
 }
 
 // The point's first `fields` fields (the barriers, 19 and 20, the last).
 [[gnu::always_inline]] inline void interpolate_point(const double* n00, const double* n01, const double* n10,
                                                      const double* n11, double u, double v, double hy, double hp,
                                                      double* mix, std::size_t fields, const Slopes& slopes) {
-  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
-  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
   const HeightTerms h = height_terms(n00, n01, n10, n11, v, hp);
   mix[field::dz] = height(h, u, hy);
+  if (slopes.s00) {  // the fields from the curvatures on through their slopes, the height's gradients too
+    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, kSmoothFirst);
+    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, kSmoothFirst, fields);
+    return;
+  }
+  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
+  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
   height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
-  if (slopes.s00)
-    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, 0,
-                       fields > field::barrier_flange_side ? kSmoothFields : kSmoothBarriers);
 }
 
 // A cell's slopes for zone z, or none.
@@ -377,10 +391,11 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
   const auto at = [&](std::size_t z, double* to, std::size_t fields = kPoint) {
     const std::size_t o = z * kPoint;
     if constexpr (kHeights) {
-      interpolate_linear(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, field::barrier_flange_side, fields);
       if (!kTwoZones && c.s00)
         interpolate_smooth(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, zone_slopes(c.s00, c.s01, c.s10, c.s11, z), c.u,
-                           c.v, to, kSmoothBarriers, kSmoothFields);
+                           c.v, to, field::barrier_flange_side, fields);
+      else
+        interpolate_linear(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, field::barrier_flange_side, fields);
       const HeightTerms h = height_terms(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.v, grid_.roll_step);
       to[0] = height(h, c.u, grid_.lateral_step);
       to[1] = h.e0, to[2] = h.e1, to[3] = h.d0, to[4] = h.d1;
@@ -460,12 +475,15 @@ void TouchingPoints::complete(std::size_t k) noexcept {
   const std::size_t o = zone[k] * kPoint;
   const double *n00 = cell_[0] + o, *n01 = cell_[1] + o, *n10 = cell_[2] + o, *n11 = cell_[3] + o;
   double* to = fields[k];
-  const HeightTerms h{to[1], to[2], to[3], to[4]};
-  interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, field::dz_dy);
-  height_slopes(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to);
-  if (slopes_[0])
+  if (slopes_[0]) {  // the fields from the curvatures on through their slopes, the height's gradients too
+    interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, kSmoothFirst);
     interpolate_smooth(n00, n01, n10, n11, zone_slopes(slopes_[0], slopes_[1], slopes_[2], slopes_[3], zone[k]), u_, v_,
-                       to, 0, kSmoothBarriers);
+                       to, kSmoothFirst, field::barrier_flange_side);
+  } else {
+    const HeightTerms h{to[1], to[2], to[3], to[4]};
+    interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, field::dz_dy);
+    height_slopes(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to);
+  }
   pending_[k] = false;
 }
 

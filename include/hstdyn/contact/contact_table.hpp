@@ -201,8 +201,8 @@ class ContactTable {
   double inv_dy_ = 0, inv_dphi_ = 0;
   std::vector<double> zone_start_[2];  ///< per side: each zone's first wheel coordinate, m
   std::vector<double> data_[2];        ///< per side: node-major, [node][zone][field]
-  /// Per side, split tables only: [node][zone][smooth field][2], each smoothly interpolated field's
-  /// monotone slopes per lateral and per roll step (contact_table.cpp's kSmooth).
+  /// Per side, split tables only: [node][zone][2][field from A on], the monotone slopes of each
+  /// smoothly interpolated field per lateral step, then per roll step (contact_table.cpp).
   std::vector<double> slopes_[2];
 };
 
