@@ -188,8 +188,9 @@ struct ContactTable::Cell {
   double tp = (sign * roll + grid_.roll_range) * inv_dphi_;
   const double ty_max = static_cast<double>(ny_ - 1), tp_max = static_cast<double>(nphi_ - 1);
   const bool inside = ty >= 0 && ty <= ty_max && tp >= 0 && tp <= tp_max;
-  ty = std::clamp(ty, 0.0, ty_max);
-  tp = std::clamp(tp, 0.0, tp_max);
+  // (A position that is not a number, from a solver gone astray, is outside: clamped to the first node.)
+  ty = std::isnan(ty) ? 0.0 : std::clamp(ty, 0.0, ty_max);
+  tp = std::isnan(tp) ? 0.0 : std::clamp(tp, 0.0, tp_max);
   const std::size_t i = std::min(static_cast<std::size_t>(ty), ny_ > 1 ? ny_ - 2 : 0);
   const std::size_t j = std::min(static_cast<std::size_t>(tp), nphi_ > 1 ? nphi_ - 2 : 0);
   const std::vector<double>& d = data_[index(side)];

@@ -169,6 +169,7 @@ StaticEquilibrium newton(const std::vector<std::pair<const Model*, double>>& ble
       J.col(j) = (residual(qp) - residual(qm)) / (2 * kStep);
     }
     const Eigen::VectorXd dq = J.partialPivLu().solve(-r);
+    if (!dq.allFinite()) break;  // a singular Jacobian: no step to take
     // Backtracking keeps Newton from jumping to a state with wheels off the rail.
     double lambda = 1.0;
     Eigen::VectorXd qn = q + dq, rn = residual(qn);
@@ -177,6 +178,7 @@ StaticEquilibrium newton(const std::vector<std::pair<const Model*, double>>& ble
       qn = q + lambda * dq;
       rn = residual(qn);
     }
+    if (!rn.allFinite()) break;  // no step that keeps the forces finite
     q = qn;
     r = rn;
   }
