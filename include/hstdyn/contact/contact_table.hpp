@@ -16,8 +16,8 @@
 /// values and exact gradients (∂dz/∂y, ∂dz/∂φ; the cross derivative taken as zero), every other field
 /// bilinearly. The gradients are exact by the envelope theorem (wheel_rail_pair.hpp), so dz is
 /// interpolated to third order where the contact point moves smoothly. In a table whose tread is split
-/// (`split_tread`, the multi-point contact) the point's curvatures, Hertz shape, Kalker coefficients and
-/// height gradients are interpolated by the same tensor product of cubic Hermite bases through slopes
+/// (`split_tread`, the multi-point contact) the point's curvatures, Hertz shape, Kalker coefficients,
+/// height gradients and barriers are interpolated by the same tensor product of cubic Hermite bases through slopes
 /// that keep each grid line monotone between its nodes (Fritsch and Butland, SIAM J. Sci. Stat. Comput.
 /// 5 (1984) 300–304: the harmonic mean of the neighbouring differences where they agree in sign, else
 /// zero): no overshoot, and continuous first derivatives across the cells, so that a Newton solve on the
