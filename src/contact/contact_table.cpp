@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <thread>
 
 #include "message_format.hpp"
@@ -177,7 +176,7 @@ TableContact ContactTable::node(Side side, std::size_t i, std::size_t j) const n
 // The four nodes of the cell holding (y, φ) and the position in it.
 struct ContactTable::Cell {
   const double *n00, *n01, *n10, *n11;
-  const double *s00, *s01, *s10, *s11;  // their slopes, null where the table keeps none
+  const double* s[4];  // their slopes, in the same order; null where the table keeps none
   double u, v;
   bool inside;
 };
@@ -196,21 +195,14 @@ struct ContactTable::Cell {
   const std::vector<double>& d = data_[index(side)];
   const std::size_t row = zones(side) * kPoint, stride = nphi_ * row;
   const double* n00 = &d[i * stride + j * row];
-  const std::vector<double>& sl = slopes_[index(side)];
-  const double* s00 = nullptr;
-  const std::size_t srow = zones(side) * kSlopes, sstride = nphi_ * srow;
-  if (!sl.empty()) s00 = &sl[i * sstride + j * srow];
-  return {n00,
-          n00 + row,
-          n00 + stride,
-          n00 + stride + row,
-          s00,
-          s00 ? s00 + srow : nullptr,
-          s00 ? s00 + sstride : nullptr,
-          s00 ? s00 + sstride + srow : nullptr,
-          ty - static_cast<double>(i),
-          tp - static_cast<double>(j),
-          inside};
+  Cell c{n00, n00 + row, n00 + stride, n00 + stride + row, {}, ty - static_cast<double>(i),
+         tp - static_cast<double>(j), inside};
+  if (const std::vector<double>& sl = slopes_[index(side)]; !sl.empty()) {
+    const std::size_t srow = zones(side) * kSlopes, sstride = nphi_ * srow;
+    const double* s00 = &sl[i * sstride + j * srow];
+    c.s[0] = s00, c.s[1] = s00 + srow, c.s[2] = s00 + sstride, c.s[3] = s00 + sstride + srow;
+  }
+  return c;
 }
 
 namespace {
@@ -296,27 +288,46 @@ struct Slopes {
     interpolate_linear(n00, n01, n10, n11, u, v, mix, field::separate, field::separate + 1);
 }
 
+// A cell's slopes for zone z (s: the four nodes', null where the table keeps none), or none.
+Slopes zone_slopes(const double* const* s, std::size_t z) {
+  if (!s[0]) return {nullptr, nullptr, nullptr, nullptr};
+  const std::size_t o = z * kSlopes;
+  return {s[0] + o, s[1] + o, s[2] + o, s[3] + o};
+}
+
+// The fields between the height (its terms h) and the barriers: with slopes, those from A on through
+// them (the height's gradients among them) and the rest bilinearly; else all bilinearly but the
+// height's gradients, its interpolant's own derivatives.
+[[gnu::always_inline]] inline void interpolate_between(const double* n00, const double* n01, const double* n10,
+                                                       const double* n11, const HeightTerms& h, double u, double v,
+                                                       double hy, double hp, double* mix, const Slopes& slopes) {
+  if (slopes.s00) {
+    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, kSmoothFirst);
+    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, kSmoothFirst, field::barrier_flange_side);
+  } else {
+    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
+    height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
+  }
+}
+
+// The barriers up to field `to` (none, one or both): through their slopes where the table keeps them.
+[[gnu::always_inline]] inline void interpolate_barriers(const double* n00, const double* n01, const double* n10,
+                                                        const double* n11, double u, double v, double* mix,
+                                                        std::size_t to, const Slopes& slopes) {
+  if (slopes.s00)
+    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, field::barrier_flange_side, to);
+  else
+    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, to);
+}
+
 // The point's first `fields` fields (the barriers, 19 and 20, the last).
 [[gnu::always_inline]] inline void interpolate_point(const double* n00, const double* n01, const double* n10,
                                                      const double* n11, double u, double v, double hy, double hp,
                                                      double* mix, std::size_t fields, const Slopes& slopes) {
   const HeightTerms h = height_terms(n00, n01, n10, n11, v, hp);
   mix[field::dz] = height(h, u, hy);
-  if (slopes.s00) {  // the fields from the curvatures on through their slopes, the height's gradients too
-    interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, kSmoothFirst);
-    interpolate_smooth(n00, n01, n10, n11, slopes, u, v, mix, kSmoothFirst, fields);
-    return;
-  }
-  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::y_wheel, field::dz_dy);
-  interpolate_linear(n00, n01, n10, n11, u, v, mix, field::barrier_flange_side, fields);
-  height_slopes(n00, n01, n10, n11, h, u, v, hy, hp, mix);
-}
-
-// A cell's slopes for zone z, or none.
-Slopes zone_slopes(const double* s00, const double* s01, const double* s10, const double* s11, std::size_t z) {
-  if (!s00) return {nullptr, nullptr, nullptr, nullptr};
-  const std::size_t o = z * kSlopes;
-  return {s00 + o, s01 + o, s10 + o, s11 + o};
+  interpolate_between(n00, n01, n10, n11, h, u, v, hy, hp, mix, slopes);
+  interpolate_barriers(n00, n01, n10, n11, u, v, mix, fields, slopes);
 }
 
 }  // namespace
@@ -350,7 +361,7 @@ TableContact ContactTable::lookup(Side side, double y, double roll) const noexce
   double mix[kMaxContactZones * kPoint];
   for (std::size_t z = 0, o = 0; z < zones; ++z, o += kPoint)
     interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step,
-                      mix + o, kPoint, zone_slopes(c.s00, c.s01, c.s10, c.s11, z));
+                      mix + o, kPoint, zone_slopes(c.s, z));
   return two_zone_view(mix, zones, c.inside);
 }
 
@@ -372,10 +383,7 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
   out.split = !kTwoZones && grid_.split_tread;  // (two zones compiled apart are never split)
   if constexpr (kHeights) {
     out.cell_[0] = c.n00, out.cell_[1] = c.n01, out.cell_[2] = c.n10, out.cell_[3] = c.n11;
-    if constexpr (kTwoZones)
-      out.slopes_[0] = out.slopes_[1] = out.slopes_[2] = out.slopes_[3] = nullptr;
-    else
-      out.slopes_[0] = c.s00, out.slopes_[1] = c.s01, out.slopes_[2] = c.s10, out.slopes_[3] = c.s11;
+    for (int k = 0; k < 4; ++k) out.slopes_[k] = kTwoZones ? nullptr : c.s[k];
     out.u_ = c.u, out.v_ = c.v, out.hy_ = grid_.lateral_step, out.hp_ = grid_.roll_step;
   }
   // Where no two neighbouring zones can share a contact in this cell (the common case), and in a
@@ -387,22 +395,20 @@ void ContactTable::touching(Side side, double y, double roll, TouchingPoints& ou
   bool any_shared = false;
   if (kTwoZones || !grid_.split_tread)
     for (std::size_t z = 0; z + 1 < zones; ++z) any_shared |= shared(z, z + 1);
+  // Zone z's slopes (none compiled into the two-zone lookup).
+  const auto slopes = [&](std::size_t z) { return kTwoZones ? Slopes{} : zone_slopes(c.s, z); };
   // Zone z's point interpolated into `to`, its first `fields` fields; for kHeights its height and
   // (of those fields) its barriers alone, and the height's terms kept for complete() in fields 1–4.
   const auto at = [&](std::size_t z, double* to, std::size_t fields = kPoint) {
     const std::size_t o = z * kPoint;
     if constexpr (kHeights) {
-      if (!kTwoZones && c.s00)
-        interpolate_smooth(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, zone_slopes(c.s00, c.s01, c.s10, c.s11, z), c.u,
-                           c.v, to, field::barrier_flange_side, fields);
-      else
-        interpolate_linear(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, field::barrier_flange_side, fields);
+      interpolate_barriers(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, to, fields, slopes(z));
       const HeightTerms h = height_terms(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.v, grid_.roll_step);
       to[0] = height(h, c.u, grid_.lateral_step);
       to[1] = h.e0, to[2] = h.e1, to[3] = h.d0, to[4] = h.d1;
     } else {
       interpolate_point(c.n00 + o, c.n01 + o, c.n10 + o, c.n11 + o, c.u, c.v, grid_.lateral_step, grid_.roll_step, to,
-                        fields, kTwoZones ? Slopes{} : zone_slopes(c.s00, c.s01, c.s10, c.s11, z));
+                        fields, slopes(z));
     }
   };
   if (!any_shared) {
@@ -476,15 +482,8 @@ void TouchingPoints::complete(std::size_t k) noexcept {
   const std::size_t o = zone[k] * kPoint;
   const double *n00 = cell_[0] + o, *n01 = cell_[1] + o, *n10 = cell_[2] + o, *n11 = cell_[3] + o;
   double* to = fields[k];
-  if (slopes_[0]) {  // the fields from the curvatures on through their slopes, the height's gradients too
-    interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, kSmoothFirst);
-    interpolate_smooth(n00, n01, n10, n11, zone_slopes(slopes_[0], slopes_[1], slopes_[2], slopes_[3], zone[k]), u_, v_,
-                       to, kSmoothFirst, field::barrier_flange_side);
-  } else {
-    const HeightTerms h{to[1], to[2], to[3], to[4]};
-    interpolate_linear(n00, n01, n10, n11, u_, v_, to, field::y_wheel, field::dz_dy);
-    height_slopes(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to);
-  }
+  const HeightTerms h{to[1], to[2], to[3], to[4]};  // (read before the fields they held are written)
+  interpolate_between(n00, n01, n10, n11, h, u_, v_, hy_, hp_, to, zone_slopes(slopes_, zone[k]));
   pending_[k] = false;
 }
 
