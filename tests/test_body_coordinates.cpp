@@ -129,7 +129,7 @@ TEST(BodyCoordinates, UndampedItKeepsItsEnergyWhileItVibrates) {
   y[n + m->bodies[1].index[kZ]] = 0.05;  // the mass moving, m/s
   const auto energy = [&](const Eigen::VectorXd& yy) {
     set_state(*m, d, yy.data(), yy.data() + n);
-    return kinetic_energy(*m, d) + potential_energy(*m, 0, d);
+    return kinetic_energy(*m, 0, d) + potential_energy(*m, 0, d);
   };
   const double E0 = energy(y);
   // Classical Runge–Kutta at a 400th of the fastest mode's period, over a slow one's.

@@ -45,7 +45,7 @@ TEST(Energy, DampersDissipate) {
   bool decreasing = true;
   sim.integrate(y0, 0.2, 200, [&](double t, const Eigen::VectorXd& y) {
     set_state(m, d, y.data(), y.data() + n);
-    const double E = kinetic_energy(m, d) + potential_energy(m, t, d);
+    const double E = kinetic_energy(m, t, d) + potential_energy(m, t, d);
     decreasing = decreasing && E <= previous + 1e-9 * std::abs(previous);
     previous = E;
   });

@@ -74,7 +74,7 @@ TEST(Gyroscopic, TheMomentsDoNoWork) {
   y << 0.002, -0.001, 0.03, 0.05;
   const auto energy = [&](const Eigen::VectorXd& s) {
     rhs(*m, 0, s.data(), k1.data(), d);
-    return kinetic_energy(*m, d) + potential_energy(*m, 0, d);
+    return kinetic_energy(*m, 0, d) + potential_energy(*m, 0, d);
   };
   const double e0 = energy(y);
   const double h = 2e-6;

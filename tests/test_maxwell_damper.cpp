@@ -72,7 +72,7 @@ TEST(MaxwellDamper, AtRestItCarriesNoLoad) {
   Data d = make_data(*m);
   Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.02), v = Eigen::VectorXd::Zero(1);
   set_state(*m, d, q.data(), v.data());
-  m->elements[0]->rest_states(*m, d, d.x.data());
+  m->elements[0]->rest_states(*m, 0.0, d, d.x.data());
   EXPECT_EQ(d.x[0], 0.02);
   compute_forces(*m, 0.0, d);
   EXPECT_EQ(d.outputs[0], 0.0);

@@ -97,12 +97,12 @@ inline EnergyDrift energy_drift(const Simulation& sim, const Eigen::VectorXd& y0
   Data d = make_data(m);
   const auto energy = [&](double t, const Eigen::VectorXd& y) {
     set_state(m, d, y.data(), y.data() + n);
-    return kinetic_energy(m, d) + potential_energy(m, t, d);
+    return kinetic_energy(m, t, d) + potential_energy(m, t, d);
   };
   const double E0 = energy(0, y0);
   set_state(m, d, y0.data(), y0.data() + n);
   EnergyDrift r;
-  r.kinetic0 = kinetic_energy(m, d);
+  r.kinetic0 = kinetic_energy(m, 0, d);
   sim.integrate(y0, t_end, 2000, [&](double t, const Eigen::VectorXd& y) {
     r.worst = std::max(r.worst, std::abs(energy(t, y) - E0));
   });

@@ -93,6 +93,6 @@ std::vector<ElementOutput> MaxwellDamper::outputs() const { return {{name_ + "_f
 
 std::vector<ElementState> MaxwellDamper::states() const { return {{name_ + "_z", "m"}}; }
 
-void MaxwellDamper::rest_states(const Model&, const Data& d, double* x) const { x[0] = elongation(d); }
+void MaxwellDamper::rest_states(const Model&, double, const Data& d, double* x) const { x[0] = elongation(d); }
 
 }  // namespace hstdyn

@@ -17,6 +17,7 @@
 #include "hstdyn/forces/element_laws.hpp"
 #include "hstdyn/forces/hertz_constant.hpp"
 #include "hstdyn/io/measured_roughness.hpp"
+#include "hstdyn/track/track_structure.hpp"
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/model/model.hpp"
 #include "hstdyn/model/vehicle_keys.hpp"
@@ -885,12 +886,34 @@ void check_roughness(const YamlNode& root, Scenario& s) {
   // wheelsets' resonance on their Hertz springs (about 190 Hz), which a rigid rail leaves all but
   // undamped: the wheels would leave the rail under meganewton impacts. It needs the rail's mass and
   // the track's damping, which the flexible track brings (docs/roughness.md).
-  if (r.rail != "none") {
+  if (r.rail != "none" && s.track.model != "flexible") {
     const YamlNode* at = find_key(root, "roughness.rail");
     fail(at ? *at : root, "roughness.rail",
          "the rails' roughness needs a flexible track (the rail's mass and the track's damping): on the rigid "
          "rail it drives the wheelsets' contact resonance undamped; expected `none` until track.model: flexible "
          "(docs/roughness.md)");
+  }
+}
+
+// The flexible track's structure: the preset's values for the keys the scenario leaves out; what
+// the model runs it with (docs/flexible-track.md).
+void apply_track_structure(const YamlNode& root, Scenario& s) {
+  TrackStructureSettings& t = s.track_structure;
+  const auto& table = track::track_structure_parameters();
+  const TrackStructureSettings preset = track::track_structure_preset(t.preset);
+  for (std::size_t i = 0; i < table.specs().size(); ++i)
+    if (!s.origins.contains("track_structure." + table.specs()[i].key)) table.set(t, i, table.get(preset, i));
+  if (t.elements_per_bay % 2 != 0) {
+    const YamlNode* at = find_key(root, "track_structure.elements_per_bay");
+    fail(at ? *at : root, "track_structure.elements_per_bay",
+         "expected an even number: each seat sits on a node at its bay's centre, got " +
+             std::to_string(t.elements_per_bay));
+  }
+  if (s.track.model == "flexible" && s.model != ModelKind::vertical2d) {
+    const YamlNode* at = find_key(root, "track.model");
+    fail(at ? *at : root, "track.model",
+         "the flexible track runs with the vertical model (model: vertical2d) only, for now: full3d's contact "
+         "does not yet load a yielding rail (docs/flexible-track.md)");
   }
 }
 
@@ -1218,6 +1241,7 @@ Scenario build_scenario(YamlNode& root, const fs::path& file, const std::vector<
     read_couplers(root, s);
   }
   check_track(root, s);
+  apply_track_structure(root, s);
   for (std::size_t c = 0; c < s.car_count(); ++c) {
     check_faults(s.cars.empty() ? s : s.car(c));
     check_wheel_defects(s.cars.empty() ? s : s.car(c), s);

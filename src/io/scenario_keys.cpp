@@ -13,6 +13,7 @@
 #include "hstdyn/io/scenario_io.hpp"
 #include "hstdyn/track/layout.hpp"
 #include "hstdyn/track/track_parameters.hpp"
+#include "hstdyn/track/track_structure.hpp"
 #include "hstdyn/util/shortest_number.hpp"
 #include "yaml_values.hpp"
 
@@ -416,6 +417,8 @@ std::vector<ScenarioKey> make_table() {
   // The track model's parameters and ride comfort's, as their tables declare them.
   add_struct_keys<TrackSettings>(t, "track.", track::track_parameters(),
                                  [](Scenario& s) -> TrackSettings& { return s.track; });
+  add_struct_keys<TrackStructureSettings>(t, "track_structure.", track::track_structure_parameters(),
+                                          [](Scenario& s) -> TrackStructureSettings& { return s.track_structure; });
   add_struct_keys<RoughnessSettings>(t, "roughness.", track::roughness_parameters(),
                                      [](Scenario& s) -> RoughnessSettings& { return s.roughness; });
   add_curve_keys(t);

@@ -21,6 +21,7 @@ Data make_data(const Model& model) {
   d.x = Eigen::VectorXd::Zero(model.nx);
   d.xdot = Eigen::VectorXd::Zero(model.nx);
   d.outputs.assign(static_cast<std::size_t>(model.num_outputs), 0.0);
+  d.work.assign(static_cast<std::size_t>(model.work_size), 0.0);
   return d;
 }
 

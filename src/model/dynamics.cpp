@@ -104,13 +104,14 @@ void rhs(const Model& m, double t, const double* y, double* ydot, Data& d) {
   for (int i = 0; i < m.nx; ++i) ydot[2 * n + i] = d.xdot[i];
 }
 
-double kinetic_energy(const Model& m, const Data& d) {
+double kinetic_energy(const Model& m, double t, const Data& d) {
   double T = 0;
   for (const Body& body : m.bodies)
     for (int c = 0; c < body.size(); ++c) {
       const double v = d.v[body.offset + c];
       T += 0.5 * body.coordinate_mass(c) * v * v;
     }
+  for (const auto& e : m.elements) T += e->kinetic_energy(m, t, d);
   return T;
 }
 

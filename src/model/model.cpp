@@ -14,6 +14,7 @@
 #include "hstdyn/core/input_error.hpp"
 #include "hstdyn/model/vehicle_keys.hpp"
 #include "hstdyn/forces/spring_damper.hpp"
+#include "hstdyn/forces/rail_window.hpp"
 #include "hstdyn/forces/wheel_rail_contact.hpp"
 #include "hstdyn/track/track.hpp"
 
@@ -235,17 +236,73 @@ void add_floor_points(Model& m, double floor_height) {
 
 // An element joins the model: its outputs and states get their places in Data.
 const ForceElement& add_element(Model& m, std::unique_ptr<ForceElement> e) {
-  e->place(m.num_outputs, m.nx);
+  e->place(m.num_outputs, m.nx, m.work_size);
   m.num_outputs += static_cast<int>(e->outputs().size());
+  m.work_size += e->workspace_size();
   m.nx += static_cast<int>(e->states().size());
   m.elements.push_back(std::move(e));
   return *m.elements.back();
 }
 
+// On a flexible track: the rails under the train's wheels, each rail's wheels in groups whose
+// windows (forces/rail_window.hpp) would overlap if apart (a bogie's; two neighbouring cars' bogies
+// at a car end), one window to a group. Each window knows its side: y > 0 is the left rail.
+struct RailWindows {
+  struct Window {
+    bool left;
+    double rear, front;  // its wheels' track positions at t = 0, m
+    std::unique_ptr<RailWindow> rail;
+  };
+  std::vector<Window> windows;
+  // The window of the wheel at `at`, or null on a rigid track.
+  RailWindow* find(const Vec3& at) {
+    for (Window& w : windows)
+      if (w.left == (at.y() > 0) && at.x() >= w.rear && at.x() <= w.front) return w.rail.get();
+    return nullptr;
+  }
+};
+
+RailWindows plan_rail_windows(const Scenario& sc, const std::vector<Scenario>& views, const std::vector<double>& origin,
+                              const std::vector<LayoutPositions>& positions) {
+  RailWindows out;
+  if (sc.track.model != "flexible") return out;
+  const TrackStructureSettings& s = sc.track_structure;
+  for (const bool left : {true, false}) {
+    std::vector<double> x;
+    for (std::size_t c = 0; c < positions.size(); ++c) {
+      const VehicleParams& v = c == 0 ? sc.vehicle : views[c - 1].vehicle;
+      for (std::size_t i = 0; i < v.layout.connections.size(); ++i) {
+        const ElementLaw* law = find_element_law(v.layout.connections[i].law);
+        const Vec3& at = positions[c].connections[i];
+        if (law && law->touches_track && (at.y() > 0) == left) x.push_back(at.x() + (c == 0 ? 0.0 : origin[c]));
+      }
+    }
+    std::sort(x.begin(), x.end());
+    for (std::size_t i = 0; i < x.size();) {
+      std::size_t j = i;
+      while (j + 1 < x.size() && x[j + 1] - x[j] <= 2 * s.window_beyond) ++j;
+      out.windows.push_back({left, x[i], x[j], nullptr});
+      i = j + 1;
+    }
+  }
+  // Named by side, front first along each rail.
+  int left_count = 0, right_count = 0;
+  std::stable_sort(out.windows.begin(), out.windows.end(), [](const RailWindows::Window& a, const RailWindows::Window& b) {
+    return a.left != b.left ? a.left : a.front > b.front;
+  });
+  for (RailWindows::Window& w : out.windows) {
+    const std::string name = std::string("rail_") + (w.left ? "left_" : "right_") +
+                             std::to_string(w.left ? ++left_count : ++right_count);
+    w.rail = std::make_unique<RailWindow>(name, s, sc.speed, w.rear, w.front);
+  }
+  return out;
+}
+
 // Car c's connections, from its layout in its order, its positions `pos` placed at the car's origin
-// (x, m); bearing_forces: the static bearing forces, this car's first (none: the linear reference).
+// (x, m); bearing_forces: the static bearing forces, this car's first (none: the linear reference);
+// rails: the flexible track's windows, which its wheels join.
 void add_car_connections(Model& m, const Scenario& car_sc, std::size_t c, double origin, const LayoutPositions& pos,
-                         const std::vector<Vec3>* bearing_forces) {
+                         const std::vector<Vec3>* bearing_forces, RailWindows& rails) {
   const VehicleParams& v = car_sc.vehicle;
   const Model::Car& car = m.cars[c];
   const auto body_index = [&](const std::string& name) {
@@ -266,6 +323,8 @@ void add_car_connections(Model& m, const Scenario& car_sc, std::size_t c, double
     x.number = ++count[cl.law];
     x.prefix = car.prefix;
     x.static_bearing_forces = bearing_forces;
+    RailWindow* rail = law->touches_track ? rails.find(x.at) : nullptr;
+    x.rail = rail;
     for (const std::string& b : cl.bodies) x.points.push_back(attach(m, body_index(b), x.at));
     cl.name = car.prefix + cl.name;
     const ForceElement& e = add_element(m, law->make(cl, x));
@@ -273,7 +332,10 @@ void add_car_connections(Model& m, const Scenario& car_sc, std::size_t c, double
       m.bearings.push_back(bearing);
       m.bearing_models.push_back(&bearing->model());
     }
-    if (const auto* wheel = dynamic_cast<const WheelRailContact*>(&e)) m.wheels.push_back(wheel);
+    if (const auto* wheel = dynamic_cast<const WheelRailContact*>(&e)) {
+      m.wheels.push_back(wheel);
+      if (rail != nullptr) rail->add_contact(wheel, x.at.x());
+    }
   }
   const int bearings = static_cast<int>(m.bearings.size() - first_bearing);
   for (std::size_t i = 0; i < car_sc.faults.size(); ++i) {
@@ -355,6 +417,7 @@ std::shared_ptr<const Model> build_model(const Scenario& sc, std::shared_ptr<con
   // Connections, car by car. The statics list every car's bearings in order: a later car's start
   // after those built so far.
   std::vector<Vec3> car_bearing_forces;  // the static bearing forces of the car being built
+  RailWindows rails = plan_rail_windows(sc, views, origin, positions);
   for (std::size_t c = 0; c < ncars; ++c) {
     const std::vector<Vec3>* bearing_forces = static_bearing_forces;
     if (c > 0 && static_bearing_forces != nullptr) {
@@ -363,8 +426,10 @@ std::shared_ptr<const Model> build_model(const Scenario& sc, std::shared_ptr<con
                                 static_bearing_forces->end());
       bearing_forces = &car_bearing_forces;
     }
-    add_car_connections(*m, car_scenario(c), c, origin[c], positions[c], bearing_forces);
+    add_car_connections(*m, car_scenario(c), c, origin[c], positions[c], bearing_forces, rails);
   }
+  // The rails after the wheels: each reads the loads its wheels computed in the same evaluation.
+  for (RailWindows::Window& w : rails.windows) add_element(*m, std::move(w.rail));
 
   for (const CouplerSettings& cs : sc.couplers) {
     const std::size_t front = static_cast<std::size_t>(cs.front - 1);

@@ -23,9 +23,9 @@ namespace {
 // The elements' internal states at rest with the bodies at d's displacements: at equilibrium they
 // follow from q (a Maxwell element's damper takes up the whole elongation), so the solve's unknowns
 // are the coordinates alone.
-void rest_states(const Model& m, Data& d) {
+void rest_states(const Model& m, double t, Data& d) {
   for (const auto& e : m.elements)
-    if (!e->states().empty()) e->rest_states(m, d, d.x.data() + e->state_offset());
+    if (!e->states().empty()) e->rest_states(m, t, d, d.x.data() + e->state_offset());
 }
 
 Eigen::VectorXd generalized_force(const Model& m, double t, const Eigen::VectorXd& q,
@@ -33,7 +33,7 @@ Eigen::VectorXd generalized_force(const Model& m, double t, const Eigen::VectorX
   set_state(m, d, q.data(), v.data());
   if (m.nx > 0) {
     set_frames(m, t, d);  // the rest states read the points' displacements, frames included
-    rest_states(m, d);
+    rest_states(m, t, d);
   }
   compute_forces(m, t, d);
   return d.gen_force;

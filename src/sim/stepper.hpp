@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,11 @@ class Stepper {
  public:
   Stepper(const System& sys, Integrator& integ, double t_start, double t_end, const RunControl& control,
           std::uint64_t max_steps)
-      : integ_(integ), control_(control), t_start_(t_start), t_end_(t_end), t_(t_start), max_steps_(max_steps) {
+      : sys_(sys), integ_(integ), control_(control), t_start_(t_start), t_end_(t_end), t_(t_start), max_steps_(max_steps) {
     breaks_ = sys.breakpoints(t_start, t_end);
     breaks_.push_back(t_end);
+    restarts_ = sys.restarts(t_start, t_end);
+    restarts_.push_back(std::numeric_limits<double>::infinity());
     while (next_break_ < breaks_.size() && breaks_[next_break_] <= t_start) ++next_break_;
     integ_.set_stop_time(breaks_[next_break_]);
   }
@@ -41,12 +44,18 @@ class Stepper {
       if (control_.stop != nullptr) {
         if (const int code = control_.stop->load(std::memory_order_relaxed)) throw RunStopped(t_, code);
       }
+      if (restart_pending_) restart();
       if (++steps_ > max_steps_)
         throw SolverError("the run took more than limits.max_steps = " + std::to_string(max_steps_) +
                               " steps by t = " + std::to_string(t_) + " s",
                           t_, "limits.max_steps", -1);
       t_ = integ_.step(t_end_);
       stepped_ = true;
+      // At a restart time the samples up to it come first, from the step that ended there.
+      if (t_ >= restarts_[next_restart_]) {
+        restart_pending_ = t_ == restarts_[next_restart_];
+        while (restarts_[next_restart_] <= t_) ++next_restart_;
+      }
       if (next_break_ < breaks_.size() && t_ >= breaks_[next_break_]) {
         while (next_break_ < breaks_.size() && breaks_[next_break_] <= t_) ++next_break_;
         if (next_break_ < breaks_.size()) integ_.set_stop_time(breaks_[next_break_]);
@@ -56,12 +65,25 @@ class Stepper {
   }
 
  private:
+  // The state jumps at t_ (System::jump) and the integrator starts afresh from it.
+  void restart() {
+    restart_pending_ = false;
+    y_.resize(static_cast<std::size_t>(integ_.size()));
+    integ_.interpolate(t_, y_.data());
+    sys_.jump(t_, y_.data());
+    integ_.restart(t_, y_.data());
+    if (next_break_ < breaks_.size()) integ_.set_stop_time(breaks_[next_break_]);
+  }
+
+  const System& sys_;
   Integrator& integ_;
   const RunControl& control_;
   double t_start_, t_end_, t_;
   std::uint64_t max_steps_, steps_ = 0;
-  std::vector<double> breaks_;
-  std::size_t next_break_ = 0;
+  std::vector<double> breaks_, restarts_;
+  std::size_t next_break_ = 0, next_restart_ = 0;
+  bool restart_pending_ = false;
+  std::vector<double> y_;
   bool stepped_ = false;
 };
 

@@ -33,12 +33,33 @@ System::System(std::shared_ptr<const Model> model) : model_(std::move(model)) {
 
 void System::rhs(double t, const double* y, double* ydot, Data& d) const { hstdyn::rhs(*model_, t, y, ydot, d); }
 
+namespace {
+void sort_unique(std::vector<double>& t) {
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+}
+}  // namespace
+
 std::vector<double> System::breakpoints(double t0, double t1) const {
   std::vector<double> out;
-  for (const auto& e : model_->elements) e->breakpoints(t0, t1, out);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  for (const auto& e : model_->elements) {
+    e->breakpoints(t0, t1, out);
+    e->restarts(t0, t1, out);
+  }
+  sort_unique(out);
   return out;
+}
+
+std::vector<double> System::restarts(double t0, double t1) const {
+  std::vector<double> out;
+  for (const auto& e : model_->elements) e->restarts(t0, t1, out);
+  sort_unique(out);
+  return out;
+}
+
+void System::jump(double t, double* y) const {
+  const Model& m = *model_;
+  for (const auto& e : m.elements) e->jump_states(m, t, y + 2 * m.nq + e->state_offset());
 }
 
 Eigen::VectorXd System::absolute_tolerances(double position, double velocity) const {

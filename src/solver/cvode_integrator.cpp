@@ -204,6 +204,13 @@ double CvodeIntegrator::time() const {
   return t;
 }
 
+void CvodeIntegrator::restart(double t, const double* y) {
+  before_ = stats();
+  std::copy(y, y + n_, N_VGetArrayPointer(h_->y.get()));
+  const int flag = CVodeReInit(h_->mem.get(), t, h_->y.get());
+  if (flag != CV_SUCCESS) fail(flag, "CVodeReInit");
+}
+
 SolverStats CvodeIntegrator::stats() const {
   SolverStats s;
   void* mem = h_->mem.get();
@@ -219,6 +226,9 @@ SolverStats CvodeIntegrator::stats() const {
     CVodeGetNumLinRhsEvals(mem, &fe_ls);
     s.rhs_evals += fe_ls;
   }
+  s.steps += before_.steps, s.rhs_evals += before_.rhs_evals, s.jac_evals += before_.jac_evals;
+  s.lin_setups += before_.lin_setups, s.err_test_fails += before_.err_test_fails;
+  s.nonlin_iters += before_.nonlin_iters, s.nonlin_conv_fails += before_.nonlin_conv_fails;
   return s;
 }
 

@@ -34,7 +34,10 @@ const ParameterTable<TrackSettings>& track_parameters() {
         .real("lambda_max_m", "m", 1, kPositive, &T::lambda_max, "within the spectrum's band")
         .real("runin_m", "m", 1, kNonNegative, &T::runin_length, "length of the cosine fade-in")
         .real("spacing_m", "m", 1, kPositive, &T::spacing,
-              "≤ `lambda_min_m`/" + per + " (unless `measured`): " + per + " samples or more per shortest wavelength");
+              "≤ `lambda_min_m`/" + per + " (unless `measured`): " + per + " samples or more per shortest wavelength")
+        .choice("model", std::vector<std::string>{"rigid", "flexible"}, &T::model,
+                "`rigid`: the rails do not yield; `flexible`: each rail a Timoshenko beam on discrete supports, "
+                "`track_structure.*` (docs/flexible-track.md); the vertical model only, for now");
   }();
   return t;
 }

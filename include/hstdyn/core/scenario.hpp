@@ -54,6 +54,33 @@ struct TrackSettings {
   double lambda_max = 120.0;       ///< longest wavelength generated, m
   double runin_length = 100.0;     ///< length over which the profile fades in, m
   double spacing = 0.05;           ///< sample spacing of the generated profile, m
+  std::string model = "rigid";     ///< "rigid": the rails do not yield; "flexible": forces/rail_window.hpp
+};
+
+/// The flexible track's structure, per rail (`track_structure.*`, docs/flexible-track.md), SI: a
+/// Timoshenko rail on discrete supports, each a chain pad → seat mass → bed → bed mass → subgrade →
+/// ground. The defaults are the ballasted preset's (Zhai, Wang, Lin, J. Sound Vib. 270 (2004)
+/// 673–683: CHN60 rail, half sleeper, ballast block, subgrade).
+struct TrackStructureSettings {
+  std::string preset = "ballasted";  ///< the preset whose values fill the keys a scenario leaves out
+  double rail_youngs_modulus = 2.059e11;  ///< E, Pa
+  double rail_shear_modulus = 7.9e10;     ///< G, Pa
+  double rail_second_moment = 3.217e-5;   ///< I about the horizontal axis, m⁴
+  double rail_area = 7.745e-3;            ///< A, m²
+  double rail_mass = 60.64;               ///< per length, kg/m
+  double rail_shear_coefficient = 0.5329; ///< κ, –
+  double rail_loss_factor = 0.01;         ///< η of the rail's bending, –
+  double seat_spacing = 0.6;              ///< d, m
+  double pad_stiffness = 65e6;            ///< N/m
+  double pad_damping = 75e3;              ///< N·s/m
+  double seat_mass = 125.5;               ///< under each rail seat: half a sleeper, or a slab's share, kg
+  double bed_stiffness = 137.75e6;        ///< ballast, or cement–asphalt mortar, N/m
+  double bed_damping = 58.8e3;            ///< N·s/m
+  double bed_mass = 531.4;                ///< the ballast block's, or the base plate's share, kg
+  double subgrade_stiffness = 77.5e6;     ///< N/m
+  double subgrade_damping = 31.15e3;      ///< N·s/m
+  int elements_per_bay = 4;               ///< rail elements between two seats (even)
+  double window_beyond = 7.0;             ///< rail modelled beyond the outermost wheels of a window, m
 };
 
 /// Short-wave roughness of the rails and the wheels (`roughness.*`, docs/roughness.md); `none`: smooth.
@@ -222,6 +249,7 @@ struct Scenario {
   double speed = 350.0 / 3.6;  ///< V, m/s (key speed_kmh)
   double duration = 4.0;       ///< recorded time after the run-in, s
   TrackSettings track;
+  TrackStructureSettings track_structure;
   RoughnessSettings roughness;
   CurveSettings curve;
   ComfortSettings comfort;

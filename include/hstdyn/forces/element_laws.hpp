@@ -21,6 +21,8 @@
 
 namespace hstdyn {
 
+class RailWindow;
+
 /// What a law's factory may need: the run's settings, the model as built so far (its bodies), the
 /// attachment of each joined body at the connection's point, and the connection's number among
 /// those of its law (1-based: bearing 3, wheel 5).
@@ -36,6 +38,9 @@ struct ElementContext {
   /// The bearings' forces in the static equilibrium (journal on axle box, N), or null while it is
   /// being solved for the first time.
   const std::vector<Vec3>* static_bearing_forces = nullptr;
+  /// On a flexible track, the rail a law that touches the track stands on at the connection's
+  /// point (forces/rail_window.hpp); null on a rigid track.
+  const RailWindow* rail = nullptr;
 };
 
 /// A law's parameters that do not go together: the key the message names and what is wrong.

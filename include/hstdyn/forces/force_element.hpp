@@ -84,6 +84,8 @@ class ForceElement {
   virtual double potential_energy(const Model& m, double t, const Data& d) const = 0;
   /// Power of the element's forces on the bodies, Σ F·v over its attachment points, W.
   virtual double power(const Model& m, double t, const Data& d) const = 0;
+  /// Kinetic energy of masses the element carries in its states (a flexible rail's), J.
+  virtual double kinetic_energy(const Model& /*m*/, double /*t*/, const Data& /*d*/) const { return 0; }
   virtual std::string name() const = 0;
   /// The channels it offers, in the order of its slot in Data::outputs.
   virtual std::vector<ElementOutput> outputs() const { return {}; }
@@ -91,19 +93,29 @@ class ForceElement {
   /// Its internal states, in the order of its slot in Data::x; add_forces writes their rates into
   /// the same slot of Data::xdot.
   virtual std::vector<ElementState> states() const { return {}; }
-  /// The states at rest with the bodies at d's displacements (the static equilibrium's start).
-  virtual void rest_states(const Model& /*m*/, const Data& /*d*/, double* /*x*/) const {}
+  /// The states at rest at time t (s) with the bodies at d's displacements (the static equilibrium's).
+  virtual void rest_states(const Model& /*m*/, double /*t*/, const Data& /*d*/, double* /*x*/) const {}
   /// Appends the times in (t0, t1] (s) at which its force changes abruptly (a defect's edges), so
   /// that the integrator stops there instead of stepping across them; none by default.
   virtual void breakpoints(double /*t0*/, double /*t1*/, std::vector<double>& /*out*/) const {}
+  /// Appends the times in (t0, t1] (s) at which it sets its states anew (a flexible rail's window
+  /// moving on, forces/rail_window.hpp): breakpoints after which the integrator restarts.
+  virtual void restarts(double /*t0*/, double /*t1*/, std::vector<double>& /*out*/) const {}
+  /// Sets its states x (its slot of the state) at time t, a restart time of its own or another
+  /// element's (then it leaves them).
+  virtual void jump_states(const Model& /*m*/, double /*t*/, double* /*x*/) const {}
 
-  /// Where its outputs start in Data::outputs and its states in Data::x; set once, when the model
-  /// is built.
+  /// Scratch space it needs in Data::work while it computes its forces, doubles.
+  virtual int workspace_size() const { return 0; }
+
+  /// Where its outputs start in Data::outputs, its states in Data::x and its scratch in Data::work;
+  /// set once, when the model is built.
   int output_offset() const { return output_offset_; }
   int state_offset() const { return state_offset_; }
-  void place(int output_offset, int state_offset) {
+  void place(int output_offset, int state_offset, int work_offset = 0) {
     output_offset_ = output_offset;
     state_offset_ = state_offset;
+    work_offset_ = work_offset;
   }
 
  protected:
@@ -111,9 +123,10 @@ class ForceElement {
   const double* output_slot(const Data& d) const { return d.outputs.data() + output_offset_; }
   const double* state_slot(const Data& d) const { return d.x.data() + state_offset_; }
   double* state_rate_slot(Data& d) const { return d.xdot.data() + state_offset_; }
+  double* work_slot(Data& d) const { return d.work.data() + work_offset_; }
 
  private:
-  int output_offset_ = 0, state_offset_ = 0;
+  int output_offset_ = 0, state_offset_ = 0, work_offset_ = 0;
 };
 
 }  // namespace hstdyn

@@ -57,7 +57,7 @@ class MaxwellDamper final : public ForceElement {
   std::string name() const override { return name_; }
   std::vector<ElementOutput> outputs() const override;
   std::vector<ElementState> states() const override;
-  void rest_states(const Model& m, const Data& d, double* x) const override;
+  void rest_states(const Model& m, double t, const Data& d, double* x) const override;
 
  private:
   double elongation(const Data& d) const;

@@ -5,6 +5,8 @@
 /// Two laws implement it: the vertical model's (vertical_wheel_rail.hpp) and full3d's, on the
 /// contact tables of real profiles (spatial_wheel_rail.hpp).
 
+#include <stdexcept>
+
 #include "hstdyn/forces/force_element.hpp"
 
 namespace hstdyn {
@@ -19,6 +21,12 @@ class WheelRailContact : public ForceElement {
   /// The contact last computed into d lay beyond the geometry the law holds (its tables), clamped
   /// to their edge: forces that do not follow the state.
   virtual bool outside_tables(const Data&) const { return false; }
+  /// On a flexible track (forces/rail_window.hpp): the compression the wheel would have at time t
+  /// and d's displacements if its rail did not yield, m, from which the rail's static solve finds the
+  /// loads. Only the laws that run on a flexible rail give it.
+  virtual double rigid_compression(const Model&, double /*t*/, const Data&) const {
+    throw std::logic_error(name() + ": this contact law does not run on a flexible track");
+  }
 };
 
 }  // namespace hstdyn

@@ -30,6 +30,8 @@ struct Data {
   std::vector<Vec6> frame, frame_rate;
   /// The elements' outputs, each element's at its output_offset() (forces/force_element.hpp).
   std::vector<double> outputs;
+  /// The elements' scratch space, each element's at its work offset (forces/force_element.hpp).
+  std::vector<double> work;
 };
 
 Data make_data(const Model& model);

@@ -34,7 +34,7 @@ void rhs(const Model& m, double t, const double* y, double* ydot, Data& d);
 Vec3 frame_specific_force(const Model& m, int b, double t);
 
 /// Kinetic energy ½ q̇ᵀ M q̇ of d's state, J.
-double kinetic_energy(const Model& m, const Data& d);
+double kinetic_energy(const Model& m, double t, const Data& d);
 /// Potential energy of every element plus gravity's Σ m g z (on a circular layout, of the weight and
 /// the centripetal force in each body's track frame), J, at time t.
 double potential_energy(const Model& m, double t, const Data& d);

@@ -77,8 +77,9 @@ class Model {
 
   /// Every force element (suspensions, bearings, wheel-rail contacts); gravity is applied directly.
   std::vector<std::unique_ptr<const ForceElement>> elements;
-  /// Total size of the elements' outputs (Data::outputs).
+  /// Total size of the elements' outputs (Data::outputs) and of their scratch space (Data::work).
   int num_outputs = 0;
+  int work_size = 0;
   /// The bearings 1..8 and wheel-rail contacts 1..8 among the elements: the integrator asks the
   /// bearings' models for the times at which their force changes abruptly, the statics reports the
   /// loads of both, and a run counts the wheels' losses of contact.

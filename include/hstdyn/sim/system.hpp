@@ -32,8 +32,14 @@ class System {
   /// ∂f/∂y form it by difference quotients (CVODE's dense direct solver does).
   bool has_jacobian() const { return false; }
 
-  /// The times in (t0, t1] at which some element's force changes abruptly, increasing, each once.
+  /// The times in (t0, t1] at which some element's force changes abruptly, increasing, each once;
+  /// its restarts among them.
   std::vector<double> breakpoints(double t0, double t1) const;
+  /// The times in (t0, t1] at which some element sets its states anew, increasing, each once: there
+  /// the integrator stops, the state jumps (jump) and the integration starts afresh.
+  std::vector<double> restarts(double t0, double t1) const;
+  /// The elements' states in y = [q; v; x] set at restart time t.
+  void jump(double t, double* y) const;
 
   /// Absolute tolerance of each component of y: `position` (m, rad) for coordinates and for states
   /// in m or rad, `velocity` (m/s, rad/s) for rates and the other states.

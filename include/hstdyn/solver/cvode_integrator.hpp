@@ -45,6 +45,8 @@ class CvodeIntegrator final : public Integrator {
   double time() const override;
   SolverStats stats() const override;
   int size() const override { return n_; }
+  /// CVodeReInit at (t, y): order 1 and a first step of CVODE's choosing.
+  void restart(double t, const double* y) override;
 
  private:
   struct Handles;
@@ -55,6 +57,7 @@ class CvodeIntegrator final : public Integrator {
   std::exception_ptr pending_;
   std::string messages_;
   std::unique_ptr<Handles> h_;
+  SolverStats before_;  ///< the counts before the last restart, which CVodeReInit clears
 };
 
 }  // namespace hstdyn

@@ -50,6 +50,9 @@ class Integrator {
   virtual double time() const = 0;
   virtual SolverStats stats() const = 0;
   virtual int size() const = 0;
+  /// Starts afresh from (t, y), as from an initial value (a state that jumps: sim/system.hpp, jump);
+  /// the statistics go on counting.
+  virtual void restart(double t, const double* y) = 0;
 };
 
 }  // namespace hstdyn
