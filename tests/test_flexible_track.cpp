@@ -125,10 +125,12 @@ TEST(RailBeam, ThePinnedPinnedFrequencyIsTheFiniteElementSpans) {
   EXPECT_NEAR(track::pinned_pinned_frequency(chn60(), 0.6), 1129, 2);
 }
 
-// A window of the ballasted preset under one wheel at s = 0, rail beyond it `beyond` m.
-RailWindow ballasted_window(double beyond = 7.0, const std::string& preset = "ballasted") {
+// A window of a preset under one wheel at s = 0, rail beyond it `beyond` m; without the bed's shear,
+// which a foundation of independent springs does not have.
+RailWindow ballasted_window(double beyond = 7.0, const std::string& preset = "ballasted", bool shear = false) {
   TrackStructureSettings s = track::track_structure_preset(preset);
   s.window_beyond = beyond;
+  if (!shear) s.bed_shear_stiffness = s.bed_shear_damping = 0;
   return RailWindow("rail", s, 1.0, 0.0, 0.0);
 }
 
@@ -171,9 +173,10 @@ TEST(FlexibleTrack, ThePinnedPinnedPeakIsAtTheClosedForm) {
 TEST(FlexibleTrack, TheStaticDeflectionIsTheContinuousBeamsUnderTheBogie) {
   // The vertical model at rest on the ballasted track: the rail under wheel 1 sinks as the
   // continuous beam under both wheels of its bogie's rail (the loads superposed; the statics'
-  // foundation: the chain's springs in series per seat spacing).
+  // foundation: the chain's springs in series per seat spacing, the bed's shear left out).
   const Scenario sc = test::healthy_scenario({"track.model=flexible", "track.enabled=false", "track.runin_m=0",
-                                              "duration_s=0.001", "output.channels=[wheel1_fn,wheel3_fn,rail1_deflection]"});
+                                              "duration_s=0.001", "output.channels=[wheel1_fn,wheel3_fn,rail1_deflection]",
+                                              "track_structure.bed_shear_stiffness_MN_per_m=0"});
   test::MemorySink s;
   make_simulation(sc).run(s);
   const TrackStructureSettings& t = sc.track_structure;
@@ -195,6 +198,7 @@ TEST(FlexibleTrack, TheEnergyChangesByTheMovingLoadsWorkAlone) {
   Scenario sc = test::healthy_scenario({"speed_kmh=3", "track.model=flexible", "track.enabled=false", "track.runin_m=0",
                                         "track_structure.pad_damping_kNs_per_m=0", "track_structure.bed_damping_kNs_per_m=0",
                                         "track_structure.subgrade_damping_kNs_per_m=0", "track_structure.rail_loss_factor=0",
+                                        "track_structure.bed_shear_damping_kNs_per_m=0",
                                         // 7.5 m, the wheels' place, a bay's edge on 0.6 m: a relabelling at t = 0
                                         "track_structure.seat_spacing_m=0.62"});
   test::undamped(sc.vehicle);

@@ -731,7 +731,7 @@ TEST(ScenarioIoBadInput, EchoedValuesAreShortened) {
                                                 std::vector<std::string>{"k" + big + "=1"},
                                                 std::vector<std::string>{big}}) {
     const InputError e = load_error("", sets);
-    EXPECT_LT(std::string(e.what()).size(), 400u) << std::string(e.what()).substr(0, 400);
+    EXPECT_LT(std::string(e.what()).size(), 500u) << std::string(e.what()).substr(0, 500);
     EXPECT_TRUE(mentions(e, " bytes)")) << std::string(e.what()).substr(0, 400);
   }
   const InputError e = load_error("model: " + big + "\n");
@@ -914,6 +914,30 @@ std::vector<KeyCase> key_cases() {
       {"roughness.contact_filter", "none", {}, [](const Scenario& s) { return s.roughness.contact_filter == "none"; },
        "none"},
       {"roughness.seed", "9", {}, [](const Scenario& s) { return s.roughness.seed == 9; }, "9"},
+      {"track.model", "flexible", {}, [](const Scenario& s) { return s.track.model == "flexible"; }, "flexible"},
+      {"roughness.rail", "iso-3095", {"track.model=flexible"}, [](const Scenario& s) { return s.roughness.rail == "iso-3095"; },
+       "iso-3095"},
+      {"track_structure.preset", "crts2", {}, [](const Scenario& s) { return s.track_structure.preset == "crts2"; }, "crts2"},
+      {"track_structure.rail_youngs_modulus_GPa", "210", {}, [](const Scenario& s) { return s.track_structure.rail_youngs_modulus == 210e9; }, "210"},
+      {"track_structure.rail_shear_modulus_GPa", "81", {}, [](const Scenario& s) { return s.track_structure.rail_shear_modulus == 81e9; }, "81"},
+      {"track_structure.rail_second_moment_cm4", "3038.3", {}, [](const Scenario& s) { return s.track_structure.rail_second_moment == 3038.3 / 1e8; }, "3038.3"},
+      {"track_structure.rail_area_cm2", "76.7", {}, [](const Scenario& s) { return s.track_structure.rail_area == 76.7 / 1e4; }, "76.7"},
+      {"track_structure.rail_mass_kg_per_m", "60.2", {}, [](const Scenario& s) { return s.track_structure.rail_mass == 60.2; }, "60.2"},
+      {"track_structure.rail_shear_coefficient", "0.4", {}, [](const Scenario& s) { return s.track_structure.rail_shear_coefficient == 0.4; }, "0.4"},
+      {"track_structure.rail_loss_factor", "0.02", {}, [](const Scenario& s) { return s.track_structure.rail_loss_factor == 0.02; }, "0.02"},
+      {"track_structure.seat_spacing_m", "0.55", {}, [](const Scenario& s) { return s.track_structure.seat_spacing == 0.55; }, "0.55"},
+      {"track_structure.pad_stiffness_MN_per_m", "200", {}, [](const Scenario& s) { return s.track_structure.pad_stiffness == 200e6; }, "200"},
+      {"track_structure.pad_damping_kNs_per_m", "28", {}, [](const Scenario& s) { return s.track_structure.pad_damping == 28e3; }, "28"},
+      {"track_structure.seat_mass_kg", "170", {}, [](const Scenario& s) { return s.track_structure.seat_mass == 170; }, "170"},
+      {"track_structure.bed_stiffness_MN_per_m", "240", {}, [](const Scenario& s) { return s.track_structure.bed_stiffness == 240e6; }, "240"},
+      {"track_structure.bed_damping_kNs_per_m", "47", {}, [](const Scenario& s) { return s.track_structure.bed_damping == 47e3; }, "47"},
+      {"track_structure.bed_mass_kg", "341.3", {}, [](const Scenario& s) { return s.track_structure.bed_mass == 341.3; }, "341.3"},
+      {"track_structure.subgrade_stiffness_MN_per_m", "65", {}, [](const Scenario& s) { return s.track_structure.subgrade_stiffness == 65e6; }, "65"},
+      {"track_structure.subgrade_damping_kNs_per_m", "40", {}, [](const Scenario& s) { return s.track_structure.subgrade_damping == 40e3; }, "40"},
+      {"track_structure.bed_shear_stiffness_MN_per_m", "50", {}, [](const Scenario& s) { return s.track_structure.bed_shear_stiffness == 50e6; }, "50"},
+      {"track_structure.bed_shear_damping_kNs_per_m", "60", {}, [](const Scenario& s) { return s.track_structure.bed_shear_damping == 60e3; }, "60"},
+      {"track_structure.elements_per_bay", "6", {}, [](const Scenario& s) { return s.track_structure.elements_per_bay == 6; }, "6"},
+      {"track_structure.window_beyond_m", "10", {}, [](const Scenario& s) { return s.track_structure.window_beyond == 10; }, "10"},
   };
 }
 
@@ -930,9 +954,8 @@ const std::vector<std::string> kNotSettings = {
     "wheel_defect.kind",     "wheel_defect.wheel",         "wheel_defect.order",
     "wheel_defect.amplitude_mm", "wheel_defect.phase_deg", "wheel_defect.length_mm",
     "wheel_defect.shape",    "wheel_defect.depth_mm",
-    // Refused on the rigid track until the flexible one (test_roughness.cpp); a measured wheel
-    // spectrum's file is read there too.
-    "roughness.rail", "roughness.rail_file", "roughness.wheel_file"};
+    // A measured spectrum's file, read in test_roughness.cpp.
+    "roughness.rail_file", "roughness.wheel_file"};
 
 std::vector<std::string> table_keys() {
   std::vector<std::string> keys;

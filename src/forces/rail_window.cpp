@@ -39,7 +39,8 @@ double series_load(const WheelRailContact& w, double target, double c) {
 RailWindow::RailWindow(std::string name, const TrackStructureSettings& s, double speed, double x_rear, double x_front)
     : name_(std::move(name)), section_(track::rail_section(s)), speed_(speed), d_(s.seat_spacing),
       per_bay_(s.elements_per_bay), x_rear_(x_rear), kp_(s.pad_stiffness), cp_(s.pad_damping), m1_(s.seat_mass),
-      kb_(s.bed_stiffness), cb_(s.bed_damping), m2_(s.bed_mass), kg_(s.subgrade_stiffness), cg_(s.subgrade_damping) {
+      kb_(s.bed_stiffness), cb_(s.bed_damping), m2_(s.bed_mass), kg_(s.subgrade_stiffness), cg_(s.subgrade_damping),
+      kw_(s.bed_shear_stiffness), cw_(s.bed_shear_damping) {
   if (per_bay_ < 2 || per_bay_ % 2 != 0) throw std::invalid_argument("track_structure.elements_per_bay: expected an even number ≥ 2");
   h_ = d_ / per_bay_;
   rear_margin_ = static_cast<int>(std::ceil(s.window_beyond / d_));
@@ -50,15 +51,10 @@ RailWindow::RailWindow(std::string name, const TrackStructureSettings& s, double
   beta_ = s.rail_loss_factor / (2 * std::numbers::pi * track::pinned_pinned_frequency(section_, d_));
   Ke_ = track::beam_stiffness(section_, h_);
   Me_ = track::beam_mass(section_, h_);
-  seat_static_ = 1 / (1 / kp_ + 1 / kb_ + 1 / kg_);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(ndof_, ndof_), K = M;
-  for (int e = 0; e + 1 < nodes_; ++e) {
-    M.block<4, 4>(2 * e, 2 * e) += Me_;
-    K.block<4, 4>(2 * e, 2 * e) += Ke_;
-  }
-  for (int j = 0; j < bays_; ++j) K(2 * (j * per_bay_ + per_bay_ / 2), 2 * (j * per_bay_ + per_bay_ / 2)) += seat_static_;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(ndof_, ndof_);
+  for (int e = 0; e + 1 < nodes_; ++e) M.block<4, 4>(2 * e, 2 * e) += Me_;
   mass_ = BandCholesky(M, 3);
-  statics_ = BandCholesky(K, 3);
+  statics_.compute(dynamic_stiffness(0).real());
   u_ = 0, ud_ = ndof_, z1_ = 2 * ndof_, z1d_ = z1_ + bays_, z2_ = z1d_ + bays_, z2d_ = z2_ + bays_;
 }
 
@@ -75,15 +71,11 @@ int RailWindow::rear_bay(double t) const {
   return static_cast<int>(k) - rear_margin_;
 }
 
-int RailWindow::bay_slot(int j, int b0) const {
-  const int shift = ((b0 - b0_start_) % bays_ + bays_) % bays_;
-  return (j + shift) % bays_;
-}
+int RailWindow::bay_shift(int b0) const { return ((b0 - b0_start_) % bays_ + bays_) % bays_; }
 
-int RailWindow::node_slot(int p, int b0) const {
-  const int shift = (((b0 - b0_start_) % bays_ + bays_) % bays_) * per_bay_;
-  return (p + shift) % nodes_;
-}
+int RailWindow::bay_slot(int j, int b0) const { return (j + bay_shift(b0)) % bays_; }
+
+int RailWindow::node_slot(int p, int b0) const { return (p + bay_shift(b0) * per_bay_) % nodes_; }
 
 void RailWindow::locate(double s, int b0, int& element, double& xi) const {
   const double x = (s - (b0 * d_ - d_ / 2)) / h_;
@@ -104,8 +96,10 @@ RailWindow::Point RailWindow::at(double t, double s, const Data& d) const {
 
 void RailWindow::elastic_forces(const double* x, int b0, double* f) const {
   double* y = f + ndof_;  // u + β u̇ in physical order, in the second half of the scratch
+  // Physical node p is storage node p + shift, wrapped: the storage's first part is the front's.
+  const int shift = bay_shift(b0) * per_bay_, wrap = nodes_ - shift;
   for (int p = 0; p < nodes_; ++p) {
-    const int k = 2 * node_slot(p, b0);
+    const int k = 2 * (p < wrap ? p + shift : p - wrap);
     y[2 * p] = x[u_ + k] + beta_ * x[ud_ + k];
     y[2 * p + 1] = x[u_ + k + 1] + beta_ * x[ud_ + k + 1];
   }
@@ -122,8 +116,10 @@ void RailWindow::add_forces(const Model&, double t, Data& d) const {
   double* f = work_slot(d);
   const int b0 = rear_bay(t);
   elastic_forces(x, b0, f);
+  const int bays_shift = bay_shift(b0), shift = bays_shift * per_bay_, wrap = nodes_ - shift;
   for (int j = 0; j < bays_; ++j) {
-    const int p = j * per_bay_ + per_bay_ / 2, k = 2 * node_slot(p, b0), sb = bay_slot(j, b0);
+    const int p = j * per_bay_ + per_bay_ / 2, k = 2 * (p < wrap ? p + shift : p - wrap);
+    const int sb = j < bays_ - bays_shift ? j + bays_shift : j + bays_shift - bays_;
     const double z1 = x[z1_ + sb], z1d = x[z1d_ + sb], z2 = x[z2_ + sb], z2d = x[z2d_ + sb];
     const double Fp = kp_ * (x[u_ + k] - z1) + cp_ * (x[ud_ + k] - z1d);
     const double Fb = kb_ * (z1 - z2) + cb_ * (z1d - z2d);
@@ -133,6 +129,13 @@ void RailWindow::add_forces(const Model&, double t, Data& d) const {
     xd[z2_ + sb] = z2d;
     xd[z2d_ + sb] = (Fb - kg_ * z2 - cg_ * z2d) / m2_;
   }
+  if (kw_ > 0 || cw_ > 0)
+    for (int j = 0; j + 1 < bays_; ++j) {
+      const int a = j < bays_ - bays_shift ? j + bays_shift : j + bays_shift - bays_, b = a + 1 == bays_ ? 0 : a + 1;
+      const double S = kw_ * (x[z2_ + a] - x[z2_ + b]) + cw_ * (x[z2d_ + a] - x[z2d_ + b]);
+      xd[z2d_ + a] -= S / m2_;
+      xd[z2d_ + b] += S / m2_;
+    }
   for (const Wheel& w : wheels_) {
     int e;
     double xi;
@@ -142,7 +145,7 @@ void RailWindow::add_forces(const Model&, double t, Data& d) const {
   mass_.solve(f);
   for (int i = 0; i < ndof_; ++i) xd[u_ + i] = x[ud_ + i];
   for (int p = 0; p < nodes_; ++p) {
-    const int k = 2 * node_slot(p, b0);
+    const int k = 2 * (p < wrap ? p + shift : p - wrap);
     xd[ud_ + k] = f[2 * p];
     xd[ud_ + k + 1] = f[2 * p + 1];
   }
@@ -161,6 +164,10 @@ double RailWindow::potential_energy(const Model&, double t, const Data& d) const
     const int k = 2 * node_slot(j * per_bay_ + per_bay_ / 2, b0), sb = bay_slot(j, b0);
     const double w = x[u_ + k], z1 = x[z1_ + sb], z2 = x[z2_ + sb];
     V += 0.5 * (kp_ * (w - z1) * (w - z1) + kb_ * (z1 - z2) * (z1 - z2) + kg_ * z2 * z2);
+    if (j + 1 < bays_) {
+      const double s = z2 - x[z2_ + bay_slot(j + 1, b0)];
+      V += 0.5 * kw_ * s * s;
+    }
   }
   return V;
 }
@@ -197,7 +204,7 @@ void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x)
   const int b0 = rear_bay(t);
   const std::size_t n = wheels_.size();
   // Each wheel's static influence: the rail's response g_j to a unit load down at wheel j.
-  std::vector<Eigen::VectorXd> g(n, Eigen::VectorXd::Zero(ndof_));
+  std::vector<Eigen::VectorXd> g(n, Eigen::VectorXd::Zero(ndof_ + 2 * bays_));
   std::vector<int> element(n);
   std::vector<track::Vector4> N(n);
   std::vector<double> compliance(n), gap(n), P(n, 0.0);
@@ -207,7 +214,7 @@ void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x)
     N[j] = track::beam_shape(section_, h_, xi);
     compliance[j] = track::local_compliance(section_, h_, xi);
     g[j].segment<4>(2 * element[j]) = -N[j];
-    statics_.solve(g[j].data());
+    g[j] = statics_.solve(g[j]);
     gap[j] = wheels_[j].contact->rigid_compression(m, t, d);
   }
   // Flex(i, j): the deflection down at wheel i per newton down at wheel j.
@@ -229,7 +236,7 @@ void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x)
     }
     if (change <= 1e-13 * scale) break;
   }
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(ndof_);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(ndof_ + 2 * bays_);
   for (std::size_t j = 0; j < n; ++j) u += P[j] * g[j];
   std::fill(x, x + 2 * ndof_ + 4 * bays_, 0.0);
   for (int p = 0; p < nodes_; ++p) {
@@ -238,11 +245,9 @@ void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x)
     x[u_ + k + 1] = u[2 * p + 1];
   }
   for (int j = 0; j < bays_; ++j) {
-    // One force F = k_s w_s through the chain at rest: z₂ = F/k_g, z₁ = z₂ + F/k_b.
-    const double F = seat_static_ * u[2 * (j * per_bay_ + per_bay_ / 2)];
     const int sb = bay_slot(j, b0);
-    x[z2_ + sb] = F / kg_;
-    x[z1_ + sb] = F / kg_ + F / kb_;
+    x[z1_ + sb] = u[ndof_ + j];
+    x[z2_ + sb] = u[ndof_ + bays_ + j];
   }
 }
 
@@ -255,20 +260,44 @@ std::complex<double> RailWindow::seat_stiffness(double omega) const {
   return p * below1 / (p + below1);
 }
 
+Eigen::MatrixXcd RailWindow::dynamic_stiffness(double omega) const {
+  using C = std::complex<double>;
+  const C i(0, 1);
+  const int n = ndof_ + 2 * bays_;
+  Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(n, n);
+  const Eigen::Matrix4cd De = Ke_.cast<C>() * C(1, omega * beta_) - omega * omega * Me_.cast<C>();
+  for (int e = 0; e + 1 < nodes_; ++e) D.block<4, 4>(2 * e, 2 * e) += De;
+  const C kp = kp_ + i * omega * cp_, kb = kb_ + i * omega * cb_, kg = kg_ + i * omega * cg_,
+          kw = kw_ + i * omega * cw_;
+  // The springs joining coordinates a and b (b < 0: the ground).
+  const auto join = [&](int a, int b, C k) {
+    D(a, a) += k;
+    if (b < 0) return;
+    D(b, b) += k;
+    D(a, b) -= k;
+    D(b, a) -= k;
+  };
+  for (int j = 0; j < bays_; ++j) {
+    const int w = 2 * (j * per_bay_ + per_bay_ / 2), z1 = ndof_ + j, z2 = ndof_ + bays_ + j;
+    join(w, z1, kp);
+    join(z1, z2, kb);
+    join(z2, -1, kg);
+    D(z1, z1) -= omega * omega * m1_;
+    D(z2, z2) -= omega * omega * m2_;
+    if (j + 1 < bays_) join(z2, z2 + 1, kw);
+  }
+  return D;
+}
+
 std::complex<double> RailWindow::receptance(double omega, double s) const {
   using C = std::complex<double>;
-  Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(ndof_, ndof_);
-  const Eigen::Matrix4cd De = (Ke_.cast<C>() * C(1, omega * beta_) - omega * omega * Me_.cast<C>());
-  for (int e = 0; e + 1 < nodes_; ++e) D.block<4, 4>(2 * e, 2 * e) += De;
-  const C ks = seat_stiffness(omega);
-  for (int j = 0; j < bays_; ++j) D(2 * (j * per_bay_ + per_bay_ / 2), 2 * (j * per_bay_ + per_bay_ / 2)) += ks;
   int e;
   double xi;
   locate(s, b0_start_, e, xi);
   const track::Vector4 N = track::beam_shape(section_, h_, xi);
-  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(ndof_);
+  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(ndof_ + 2 * bays_);
   f.segment<4>(2 * e) = N.cast<C>();
-  const Eigen::VectorXcd u = D.partialPivLu().solve(f);
+  const Eigen::VectorXcd u = dynamic_stiffness(omega).partialPivLu().solve(f);
   return N.cast<C>().dot(u.segment<4>(2 * e)) + track::local_compliance(section_, h_, xi);
 }
 

@@ -45,6 +45,12 @@ std::string io_detail::canonical_json(const Scenario& scenario, const nlohmann::
     io_detail::InputFile in(scenario.track.file, kMax, "cannot read the measured profile");
     track["file_sha256"] = sha256_hex(in.read_all());
   }
+  // A rigid track's structure says nothing, and the model key is new: both left out there, so that
+  // rigid runs keep their ids.
+  if (scenario.track.model == "rigid") {
+    track.erase("model");
+    j.erase("track_structure");
+  }
   // A straight track's curve section says nothing: left out, so that straight runs keep their ids.
   if (!(scenario.curve.radius > 0)) j.erase("curve");
   // Smooth rails and wheels (no roughness) likewise: runs from before roughness keep their ids. A

@@ -25,7 +25,7 @@ namespace {
 // are the coordinates alone.
 void rest_states(const Model& m, double t, Data& d) {
   for (const auto& e : m.elements)
-    if (!e->states().empty()) e->rest_states(m, t, d, d.x.data() + e->state_offset());
+    if (e->state_count() > 0) e->rest_states(m, t, d, d.x.data() + e->state_offset());
 }
 
 Eigen::VectorXd generalized_force(const Model& m, double t, const Eigen::VectorXd& q,

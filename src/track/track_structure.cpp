@@ -39,6 +39,10 @@ const ParameterTable<TrackStructureSettings>& track_structure_parameters() {
               "from the bed mass to the ground, per seat")
         .real("subgrade_damping_kNs_per_m", "kN·s/m", 1e-3, kNonNegative, &T::subgrade_damping,
               "the subgrade's, per seat")
+        .real("bed_shear_stiffness_MN_per_m", "MN/m", 1e-6, kNonNegative, &T::bed_shear_stiffness,
+              "between the bed masses of neighbouring seats (Zhai's shear of the ballast)")
+        .real("bed_shear_damping_kNs_per_m", "kN·s/m", 1e-3, kNonNegative, &T::bed_shear_damping,
+              "between the bed masses of neighbouring seats")
         .integer("elements_per_bay", 2, 16, &T::elements_per_bay,
                  "rail elements between two seats, even (4: the pinned–pinned band within 10 %, "
                  "docs/flexible-track.md)")
@@ -69,6 +73,9 @@ TrackStructureSettings track_structure_preset(std::string_view name) {
   s.bed_mass = 6.45 * 2.95 * 0.30 * 2500 / seats;
   s.subgrade_stiffness = 60e6;
   s.subgrade_damping = 90e3;
+  // The table gives no coupling between the base plate's shares: none.
+  s.bed_shear_stiffness = 0;
+  s.bed_shear_damping = 0;
   return s;
 }
 

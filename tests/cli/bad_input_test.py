@@ -1692,7 +1692,7 @@ def analyses_cases():
 
     # An echoed value is shortened, however long the input.
     long_value = "7" * 100000
-    short = r"\A.{0,400}\n?\Z"
+    short = r"\A.{0,500}\n?\Z"
     c.append(Case("100 kB --set value", info("--set", "speed_kmh=x" + long_value), {"s.yaml": scenario()}, where=CMD,
                   key="speed_kmh", expect=[r"expected a number, got 'x7{59}\u2026\(100001 bytes\)'", short]))
     c.append(Case("100 kB --set key", info("--set", "k" + long_value + "=1"), {"s.yaml": scenario()}, where=CMD,

@@ -107,7 +107,8 @@ def listed(path, cwd, extra=()):
 
 def canonical_id(scenario_yaml):
     """The run id from a run's scenario.yaml: sorted keys, output.*, limits.* and paths left out, and
-    curve.* on straight track, roughness.* without roughness."""
+    curve.* on straight track, roughness.* without roughness, track.model and track_structure.* on
+    a rigid track."""
     with open(scenario_yaml) as f:
         s = yaml.safe_load(f)
     s.pop("output")
@@ -116,6 +117,9 @@ def canonical_id(scenario_yaml):
         s.pop("curve")
     if s["roughness"]["rail"] == "none" and s["roughness"]["wheel"] == "none":  # smooth rails and wheels
         s.pop("roughness")
+    if s["track"]["model"] == "rigid":  # the track's structure says nothing on a rigid track
+        s["track"].pop("model")
+        s.pop("track_structure")
     s["vehicle"].pop("file")
     s["track"].pop("file")
     if s["model"] == "vertical2d":  # not read by the vertical model

@@ -59,7 +59,7 @@ struct TrackSettings {
 
 /// The flexible track's structure, per rail (`track_structure.*`, docs/flexible-track.md), SI: a
 /// Timoshenko rail on discrete supports, each a chain pad → seat mass → bed → bed mass → subgrade →
-/// ground. The defaults are the ballasted preset's (Zhai, Wang, Lin, J. Sound Vib. 270 (2004)
+/// ground, neighbouring bed masses joined in shear. The defaults are the ballasted preset's (Zhai, Wang, Lin, J. Sound Vib. 270 (2004)
 /// 673–683: CHN60 rail, half sleeper, ballast block, subgrade).
 struct TrackStructureSettings {
   std::string preset = "ballasted";  ///< the preset whose values fill the keys a scenario leaves out
@@ -79,6 +79,8 @@ struct TrackStructureSettings {
   double bed_mass = 531.4;                ///< the ballast block's, or the base plate's share, kg
   double subgrade_stiffness = 77.5e6;     ///< N/m
   double subgrade_damping = 31.15e3;      ///< N·s/m
+  double bed_shear_stiffness = 78e6;      ///< between neighbouring bed masses, N/m
+  double bed_shear_damping = 80e3;        ///< N·s/m
   int elements_per_bay = 4;               ///< rail elements between two seats (even)
   double window_beyond = 7.0;             ///< rail modelled beyond the outermost wheels of a window, m
 };

@@ -93,6 +93,8 @@ class ForceElement {
   /// Its internal states, in the order of its slot in Data::x; add_forces writes their rates into
   /// the same slot of Data::xdot.
   virtual std::vector<ElementState> states() const { return {}; }
+  /// How many: states().size(), without building their names.
+  virtual int state_count() const { return static_cast<int>(states().size()); }
   /// The states at rest at time t (s) with the bodies at d's displacements (the static equilibrium's).
   virtual void rest_states(const Model& /*m*/, double /*t*/, const Data& /*d*/, double* /*x*/) const {}
   /// Appends the times in (t0, t1] (s) at which its force changes abruptly (a defect's edges), so

@@ -4,8 +4,10 @@
 /// (track/rail_beam.hpp) on discrete supports, fixed to the ground, that travels with the wheels it
 /// carries. Each support (a rail seat, spaced d) is a chain
 ///   rail node w_s —pad k_p, c_p— seat mass m₁ (z₁) —bed k_b, c_b— bed mass m₂ (z₂) —subgrade k_g, c_g— ground,
-///   m₁ z̈₁ = F_p − F_b,   m₂ z̈₂ = F_b − k_g z₂ − c_g ż₂,
+///   m₁ z̈₁ = F_p − F_b,   m₂ z̈₂ = F_b − k_g z₂ − c_g ż₂ − S_j + S_{j−1},
 ///   F_p = k_p (w_s − z₁) + c_p (ẇ_s − ż₁),   F_b = k_b (z₁ − z₂) + c_b (ż₁ − ż₂),
+/// with S_j = k_w (z₂,j − z₂,j+1) + c_w (ż₂,j − ż₂,j+1) the shear between neighbouring bed masses
+/// (Zhai's ballast blocks),
 /// and the rail, nodes spaced h = d/n_e, with its element matrices assembled into M and K:
 ///   M ü + β K u̇ + K u = −Σ_seats e_s F_p − Σ_wheels N(x_c) P,   β = η/(2π f_pp),
 /// with P the wheel's normal load (N, down on the rail) at its track position x_c = V t + x₀ and N the
@@ -21,6 +23,8 @@
 #include <complex>
 #include <string>
 #include <vector>
+
+#include <Eigen/Cholesky>
 
 #include "hstdyn/core/scenario.hpp"
 #include "hstdyn/forces/force_element.hpp"
@@ -57,6 +61,7 @@ class RailWindow final : public ForceElement {
   double power(const Model&, double, const Data&) const override { return 0; }
   std::string name() const override { return name_; }
   std::vector<ElementState> states() const override;
+  int state_count() const override { return 2 * ndof_ + 4 * bays_; }
   /// The track at rest under the wheels' loads at d's displacements: the contacts' static loads
   /// solved with the rail's static flexibility, then the rail and the supports at rest under them.
   void rest_states(const Model& m, double t, const Data& d, double* x) const override;
@@ -73,8 +78,11 @@ class RailWindow final : public ForceElement {
   /// compliance (static) added, as a contact sees it.
   std::complex<double> receptance(double omega, double s) const;
   /// The support chain's dynamic stiffness at a rail seat, N/m: pad, seat mass, bed, bed mass and
-  /// subgrade, e^{iωt}.
+  /// subgrade, e^{iωt}, without the bed's shear.
   std::complex<double> seat_stiffness(double omega) const;
+  /// The whole window's dynamic stiffness K(1 + iωβ) − ω²M with the supports, N/m, over the rail's
+  /// coordinates (physical order), then the seat masses', then the bed masses'.
+  Eigen::MatrixXcd dynamic_stiffness(double omega) const;
 
   int bays() const { return bays_; }
   double seat_spacing() const { return d_; }
@@ -88,6 +96,8 @@ class RailWindow final : public ForceElement {
   };
   // Storage of physical node p (0 at the rear) and of physical bay j when the rear bay is b0.
   int node_slot(int p, int b0) const;
+  // How many bays the storage is turned from physical order when the rear bay is b0.
+  int bay_shift(int b0) const;
   double shift_time(double k) const;
   int bay_slot(int j, int b0) const;
   // The element under track position s, and ξ within it, when the rear bay is b0.
@@ -107,8 +117,8 @@ class RailWindow final : public ForceElement {
   track::Matrix4 Ke_;  ///< an element's stiffness
   track::Matrix4 Me_;  ///< an element's mass
   BandCholesky mass_;    ///< M, physical order
-  BandCholesky statics_; ///< K with each support's static stiffness at its seat, physical order
-  double seat_static_;   ///< k_p, k_b, k_g in series, N/m
+  Eigen::LDLT<Eigen::MatrixXd> statics_;  ///< the static stiffness, dynamic_stiffness(0)
+  double kw_, cw_;
   std::vector<Wheel> wheels_;
   // Offsets in the element's states: u (w, θ per node), u̇, z₁, ż₁, z₂, ż₂.
   int u_, ud_, z1_, z1d_, z2_, z2d_;
