@@ -25,6 +25,14 @@ namespace {
 using C = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 
+// The standard deviation of x about its mean.
+double fluctuation(const std::vector<double>& x) {
+  double mean = 0, square = 0;
+  for (const double v : x) mean += v / static_cast<double>(x.size());
+  for (const double v : x) square += (v - mean) * (v - mean) / static_cast<double>(x.size());
+  return std::sqrt(square);
+}
+
 track::RailSection chn60() { return track::rail_section(TrackStructureSettings{}); }
 
 // An infinite Timoshenko beam (EI, κGA, m, ρI) on a continuous foundation of stiffness k_f (N/m², any
@@ -166,7 +174,8 @@ TEST(FlexibleTrack, ThePinnedPinnedPeakIsAtTheClosedForm) {
     return peak;
   };
   const double coarse = peak_in(800, 1500, 10), peak = peak_in(coarse - 10, coarse + 10, 1);
-  std::printf("midspan receptance peaks at %.0f Hz (closed form %.1f Hz)\n", peak, want);
+  std::printf("midspan receptance peaks at %.0f Hz (closed form %.1f Hz); the window: %d bays, %d modes kept, the "
+              "highest at %.0f Hz\n", peak, want, w.bays(), w.modes(), w.highest_mode());
   EXPECT_NEAR(peak, want, 0.015 * want);
 }
 
@@ -262,6 +271,25 @@ TEST(FlexibleTrack, TheWindowsLengthAndItsRelabellingsLeaveTheWheelForceAsItIs) 
   for (std::size_t k = 0; k < psd.frequency.size(); ++k)
     if (psd.frequency[k] > 100 && (peak == 0 || psd.value[k] > psd.value[peak])) peak = k;
   EXPECT_NEAR(psd.frequency[peak], passing, df) << "the seats pass at " << passing << " Hz";
+}
+
+TEST(FlexibleTrack, TheModesLeftOutChangeTheResponseLittle) {
+  // A high-speed line's irregularity and ISO 3095 rails at 350 km/h: the window of the rail's modes
+  // below 4 kHz against the window of all of them (the finite-element rail), by the fluctuation of
+  // the wheel force and the axle box's acceleration.
+  const auto run = [](const std::string& cutoff) {
+    const Scenario sc = test::healthy_scenario(
+        {"track.model=flexible", "track.spectrum=china-high-speed", "roughness.rail=iso-3095", "track.runin_m=0",
+         "duration_s=0.06", "output.channels=[wheel1_fn,axlebox1_az]", "track_structure.mode_cutoff_Hz=" + cutoff});
+    test::MemorySink s;
+    make_simulation(sc).run(s);
+    return std::make_pair(fluctuation(s["wheel1_fn"]), fluctuation(s["axlebox1_az"]));
+  };
+  const auto [force, box] = run("4000");
+  const auto [force_all, box_all] = run("1e7");
+  std::printf("wheel force %.1f N (every mode %.1f N), axle box %.3f m/s² (%.3f)\n", force, force_all, box, box_all);
+  EXPECT_NEAR(force, force_all, 0.02 * force_all);
+  EXPECT_NEAR(box, box_all, 0.03 * box_all);
 }
 
 TEST(FlexibleTrack, APresetFillsTheKeysTheScenarioLeavesOut) {

@@ -1,12 +1,16 @@
 #include "hstdyn/forces/rail_window.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <map>
+#include <mutex>
 #include <complex>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "hstdyn/forces/wheel_rail_contact.hpp"
@@ -51,12 +55,80 @@ RailWindow::RailWindow(std::string name, const TrackStructureSettings& s, double
   beta_ = s.rail_loss_factor / (2 * std::numbers::pi * track::pinned_pinned_frequency(section_, d_));
   Ke_ = track::beam_stiffness(section_, h_);
   Me_ = track::beam_mass(section_, h_);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(ndof_, ndof_);
-  for (int e = 0; e + 1 < nodes_; ++e) M.block<4, 4>(2 * e, 2 * e) += Me_;
-  mass_ = BandCholesky(M, 3);
-  statics_.compute(dynamic_stiffness(0).real());
-  u_ = 0, ud_ = ndof_, z1_ = 2 * ndof_, z1d_ = z1_ + bays_, z2_ = z1d_ + bays_, z2d_ = z2_ + bays_;
+
+  // The modes of windows of one structure and length, while some window holds them: a sweep builds
+  // many models of one track, each with several windows alike.
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const Modes>> cache;
+  char key[512];
+  std::snprintf(key, sizeof key, "%d %d %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a", bays_, per_bay_,
+                section_.EI, section_.kGA, section_.mass, section_.rotary_inertia, d_, beta_, kp_, cp_, m1_, kb_, cb_,
+                m2_, kg_, cg_, kw_, cw_, s.mode_cutoff, 0.0);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    modes_data_ = cache[key].lock();
+    if (!modes_data_) {
+      modes_data_ = build_modes(s.mode_cutoff);
+      cache[key] = modes_data_;
+    }
+  }
+  modes_ = static_cast<int>(modes_data_->omega2.size());
+  q_ = 0, qd_ = modes_, z1_ = 2 * modes_, z1d_ = z1_ + bays_, z2_ = z1d_ + bays_, z2d_ = z2_ + bays_;
+  bay_ = z2d_ + bays_;
 }
+
+std::shared_ptr<const RailWindow::Modes> RailWindow::build_modes(double cutoff) const {
+  auto out = std::make_shared<Modes>();
+  // The rail on its pads with the seats held, and its modes.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(ndof_, ndof_), K = M;
+  for (int e = 0; e + 1 < nodes_; ++e) {
+    M.block<4, 4>(2 * e, 2 * e) += Me_;
+    K.block<4, 4>(2 * e, 2 * e) += Ke_;
+  }
+  for (int j = 0; j < bays_; ++j) K(2 * seat_node(j), 2 * seat_node(j)) += kp_;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+  if (eig.info() != Eigen::Success) throw std::runtime_error(name_ + ": the rail's modes did not converge");
+  const double cut = 2 * std::numbers::pi * cutoff;
+  const int modes = std::max(1, static_cast<int>((eig.eigenvalues().array() <= cut * cut).count()));
+  out->omega2 = eig.eigenvalues().head(modes);
+  out->phi = eig.eigenvectors().leftCols(modes);
+
+  // What the modes left out hold statically, at each element's coordinates.
+  const Eigen::MatrixXd flexibility = K.ldlt().solve(Eigen::MatrixXd::Identity(ndof_, ndof_));
+  const Eigen::VectorXd inverse = out->omega2.cwiseInverse();
+  out->residual.resize(static_cast<std::size_t>(nodes_ - 1));
+  for (int e = 0; e + 1 < nodes_; ++e) {
+    const Eigen::MatrixXd p = out->phi.middleRows(2 * e, 4);
+    out->residual[static_cast<std::size_t>(e)] = flexibility.block<4, 4>(2 * e, 2 * e) - p * inverse.asDiagonal() * p.transpose();
+  }
+
+  // The move by one bay: the field of node p + n_e at node p, the front bay at rest, projected.
+  Eigen::MatrixXd shifted = Eigen::MatrixXd::Zero(ndof_, modes);
+  shifted.topRows(ndof_ - 2 * per_bay_) = out->phi.bottomRows(ndof_ - 2 * per_bay_);
+  out->shift = out->phi.transpose() * M * shifted;
+
+  // The reduced window's static stiffness over [η; z₁; z₂], the seats in physical order.
+  const int n = modes + 2 * bays_;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  A.topLeftCorner(modes, modes) = out->omega2.asDiagonal();
+  for (int j = 0; j < bays_; ++j) {
+    const int z1 = modes + j, z2 = modes + bays_ + j;
+    A.block(0, z1, modes, 1) = -kp_ * out->phi.row(2 * seat_node(j)).transpose();
+    A.block(z1, 0, 1, modes) = -kp_ * out->phi.row(2 * seat_node(j));
+    A(z1, z1) = kp_ + kb_;
+    A(z1, z2) = A(z2, z1) = -kb_;
+    A(z2, z2) += kb_ + kg_;
+    if (j + 1 < bays_) {
+      A(z2, z2) += kw_;
+      A(z2 + 1, z2 + 1) += kw_;
+      A(z2, z2 + 1) = A(z2 + 1, z2) = -kw_;
+    }
+  }
+  out->statics.compute(A);
+  return out;
+}
+
+double RailWindow::highest_mode() const { return std::sqrt(modes_data_->omega2[modes_ - 1]) / (2 * std::numbers::pi); }
 
 void RailWindow::add_contact(const WheelRailContact* contact, double x0) { wheels_.push_back({contact, x0}); }
 
@@ -75,55 +147,46 @@ int RailWindow::bay_shift(int b0) const { return ((b0 - b0_start_) % bays_ + bay
 
 int RailWindow::bay_slot(int j, int b0) const { return (j + bay_shift(b0)) % bays_; }
 
-int RailWindow::node_slot(int p, int b0) const { return (p + bay_shift(b0) * per_bay_) % nodes_; }
-
 void RailWindow::locate(double s, int b0, int& element, double& xi) const {
   const double x = (s - (b0 * d_ - d_ / 2)) / h_;
   element = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 2);
   xi = x - element;
 }
 
-RailWindow::Point RailWindow::at(double t, double s, const Data& d) const {
-  const int b0 = rear_bay(t);
-  int e;
-  double xi;
-  locate(s, b0, e, xi);
-  const double* x = state_slot(d);
-  const int a = node_slot(e, b0), b = node_slot(e + 1, b0);
-  const track::Vector4 u(x[u_ + 2 * a], x[u_ + 2 * a + 1], x[u_ + 2 * b], x[u_ + 2 * b + 1]);
-  return {track::beam_shape(section_, h_, xi).dot(u), track::local_compliance(section_, h_, xi)};
+double RailWindow::rail_at(const double* q, int e, double xi) const {
+  const track::Vector4 N = track::beam_shape(section_, h_, xi);
+  const Eigen::Map<const Eigen::VectorXd> eta(q, modes_);
+  return N.dot(modes_data_->phi.middleRows(2 * e, 4) * eta);
 }
 
-void RailWindow::elastic_forces(const double* x, int b0, double* f) const {
-  double* y = f + ndof_;  // u + β u̇ in physical order, in the second half of the scratch
-  // Physical node p is storage node p + shift, wrapped: the storage's first part is the front's.
-  const int shift = bay_shift(b0) * per_bay_, wrap = nodes_ - shift;
-  for (int p = 0; p < nodes_; ++p) {
-    const int k = 2 * (p < wrap ? p + shift : p - wrap);
-    y[2 * p] = x[u_ + k] + beta_ * x[ud_ + k];
-    y[2 * p + 1] = x[u_ + k + 1] + beta_ * x[ud_ + k + 1];
-  }
-  std::fill(f, f + ndof_, 0.0);
-  for (int e = 0; e + 1 < nodes_; ++e) {
-    Eigen::Map<track::Vector4> fe(f + 2 * e);
-    fe -= Ke_ * Eigen::Map<const track::Vector4>(y + 2 * e);
-  }
+double RailWindow::compliance_at(int e, double xi) const {
+  const track::Vector4 N = track::beam_shape(section_, h_, xi);
+  return track::local_compliance(section_, h_, xi) + N.dot(modes_data_->residual[static_cast<std::size_t>(e)] * N);
+}
+
+RailWindow::Point RailWindow::at(double, double s, const Data& d) const {
+  int e;
+  double xi;
+  locate(s, bay_of(state_slot(d)), e, xi);
+  return {rail_at(state_slot(d) + q_, e, xi), compliance_at(e, xi)};
 }
 
 void RailWindow::add_forces(const Model&, double t, Data& d) const {
   const double* x = state_slot(d);
   double* xd = state_rate_slot(d);
-  double* f = work_slot(d);
-  const int b0 = rear_bay(t);
-  elastic_forces(x, b0, f);
-  const int bays_shift = bay_shift(b0), shift = bays_shift * per_bay_, wrap = nodes_ - shift;
+  const Eigen::Map<const Eigen::VectorXd> q(x + q_, modes_), qd(x + qd_, modes_);
+  Eigen::Map<Eigen::VectorXd> f(work_slot(d), modes_);
+  f = -(modes_data_->omega2.array() * (q.array() + beta_ * qd.array())).matrix();
+  const int b0 = bay_of(x), shift = bay_shift(b0);
   for (int j = 0; j < bays_; ++j) {
-    const int p = j * per_bay_ + per_bay_ / 2, k = 2 * (p < wrap ? p + shift : p - wrap);
-    const int sb = j < bays_ - bays_shift ? j + bays_shift : j + bays_shift - bays_;
+    const auto row = modes_data_->phi.row(2 * seat_node(j));
+    const double ws = row.dot(q), wsd = row.dot(qd);
+    const int sb = j < bays_ - shift ? j + shift : j + shift - bays_;
     const double z1 = x[z1_ + sb], z1d = x[z1d_ + sb], z2 = x[z2_ + sb], z2d = x[z2d_ + sb];
-    const double Fp = kp_ * (x[u_ + k] - z1) + cp_ * (x[ud_ + k] - z1d);
+    const double Fp = kp_ * (ws - z1) + cp_ * (wsd - z1d);
     const double Fb = kb_ * (z1 - z2) + cb_ * (z1d - z2d);
-    f[2 * p] -= Fp;
+    // On the rail: the pad less its stiffness to the held seat (in Ω²), and the seat's share of β K.
+    f += (kp_ * z1 - cp_ * (wsd - z1d) + beta_ * kp_ * wsd) * row.transpose();
     xd[z1_ + sb] = z1d;
     xd[z1d_ + sb] = (Fp - Fb) / m1_;
     xd[z2_ + sb] = z2d;
@@ -131,7 +194,7 @@ void RailWindow::add_forces(const Model&, double t, Data& d) const {
   }
   if (kw_ > 0 || cw_ > 0)
     for (int j = 0; j + 1 < bays_; ++j) {
-      const int a = j < bays_ - bays_shift ? j + bays_shift : j + bays_shift - bays_, b = a + 1 == bays_ ? 0 : a + 1;
+      const int a = j < bays_ - shift ? j + shift : j + shift - bays_, b = a + 1 == bays_ ? 0 : a + 1;
       const double S = kw_ * (x[z2_ + a] - x[z2_ + b]) + cw_ * (x[z2d_ + a] - x[z2d_ + b]);
       xd[z2d_ + a] -= S / m2_;
       xd[z2d_ + b] += S / m2_;
@@ -140,87 +203,74 @@ void RailWindow::add_forces(const Model&, double t, Data& d) const {
     int e;
     double xi;
     locate(speed_ * t + w.x0, b0, e, xi);
-    Eigen::Map<track::Vector4>(f + 2 * e) -= track::beam_shape(section_, h_, xi) * w.contact->load(d);
+    const track::Vector4 NP = track::beam_shape(section_, h_, xi) * w.contact->load(d);
+    f -= modes_data_->phi.middleRows(2 * e, 4).transpose() * NP;
   }
-  mass_.solve(f);
-  for (int i = 0; i < ndof_; ++i) xd[u_ + i] = x[ud_ + i];
-  for (int p = 0; p < nodes_; ++p) {
-    const int k = 2 * (p < wrap ? p + shift : p - wrap);
-    xd[ud_ + k] = f[2 * p];
-    xd[ud_ + k + 1] = f[2 * p + 1];
+  for (int k = 0; k < modes_; ++k) {
+    xd[q_ + k] = qd[k];
+    xd[qd_ + k] = f[k];
   }
+  xd[bay_] = 0;
 }
 
-double RailWindow::potential_energy(const Model&, double t, const Data& d) const {
+double RailWindow::potential_energy(const Model&, double, const Data& d) const {
   const double* x = state_slot(d);
-  const int b0 = rear_bay(t);
-  double V = 0;
-  for (int e = 0; e + 1 < nodes_; ++e) {
-    const int a = 2 * node_slot(e, b0), b = 2 * node_slot(e + 1, b0);
-    const track::Vector4 u(x[u_ + a], x[u_ + a + 1], x[u_ + b], x[u_ + b + 1]);
-    V += 0.5 * u.dot(Ke_ * u);
-  }
+  const Eigen::Map<const Eigen::VectorXd> q(x + q_, modes_);
+  double V = 0.5 * (modes_data_->omega2.array() * q.array().square()).sum();
+  const int b0 = bay_of(x);
   for (int j = 0; j < bays_; ++j) {
-    const int k = 2 * node_slot(j * per_bay_ + per_bay_ / 2, b0), sb = bay_slot(j, b0);
-    const double w = x[u_ + k], z1 = x[z1_ + sb], z2 = x[z2_ + sb];
-    V += 0.5 * (kp_ * (w - z1) * (w - z1) + kb_ * (z1 - z2) * (z1 - z2) + kg_ * z2 * z2);
+    const int sb = bay_slot(j, b0);
+    const double ws = modes_data_->phi.row(2 * seat_node(j)).dot(q), z1 = x[z1_ + sb], z2 = x[z2_ + sb];
+    // ½ k_p (w_s − z₁)² less the ½ k_p w_s² that Ω² holds.
+    V += kp_ * (0.5 * z1 * z1 - ws * z1) + 0.5 * (kb_ * (z1 - z2) * (z1 - z2) + kg_ * z2 * z2);
     if (j + 1 < bays_) {
-      const double s = z2 - x[z2_ + bay_slot(j + 1, b0)];
-      V += 0.5 * kw_ * s * s;
+      const double sh = z2 - x[z2_ + bay_slot(j + 1, b0)];
+      V += 0.5 * kw_ * sh * sh;
     }
   }
   return V;
 }
 
-double RailWindow::kinetic_energy(const Model&, double t, const Data& d) const {
+double RailWindow::kinetic_energy(const Model&, double, const Data& d) const {
   const double* x = state_slot(d);
-  const int b0 = rear_bay(t);
-  double T = 0;
-  for (int e = 0; e + 1 < nodes_; ++e) {
-    const int a = 2 * node_slot(e, b0), b = 2 * node_slot(e + 1, b0);
-    const track::Vector4 v(x[ud_ + a], x[ud_ + a + 1], x[ud_ + b], x[ud_ + b + 1]);
-    T += 0.5 * v.dot(Me_ * v);
-  }
+  double T = 0.5 * Eigen::Map<const Eigen::VectorXd>(x + qd_, modes_).squaredNorm();
   for (int j = 0; j < bays_; ++j) T += 0.5 * (m1_ * x[z1d_ + j] * x[z1d_ + j] + m2_ * x[z2d_ + j] * x[z2d_ + j]);
   return T;
 }
 
 std::vector<ElementState> RailWindow::states() const {
   std::vector<ElementState> s;
-  s.reserve(static_cast<std::size_t>(2 * ndof_ + 4 * bays_));
+  s.reserve(static_cast<std::size_t>(state_count()));
+  // A mode's coordinate is in √kg·m (φᵀMφ = 1); it takes the position's tolerance as the bodies'.
   for (const char* rate : {"", "_rate"})
-    for (int i = 0; i < nodes_; ++i) {
-      const std::string n = std::to_string(i);
-      s.push_back({name_ + "_w" + n + rate, *rate ? "m/s" : "m"});
-      s.push_back({name_ + "_theta" + n + rate, *rate ? "rad/s" : "rad"});
-    }
+    for (int k = 0; k < modes_; ++k) s.push_back({name_ + "_mode" + std::to_string(k + 1) + rate, *rate ? "m/s" : "m"});
   for (const char* part : {"_seat", "_seat_rate", "_bed", "_bed_rate"})
     for (int j = 0; j < bays_; ++j)
       s.push_back({name_ + part + std::to_string(j), std::string(part).ends_with("rate") ? "m/s" : "m"});
+  s.push_back({name_ + "_rear_bay", "1"});
   return s;
 }
 
 void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x) const {
   const int b0 = rear_bay(t);
   const std::size_t n = wheels_.size();
-  // Each wheel's static influence: the rail's response g_j to a unit load down at wheel j.
-  std::vector<Eigen::VectorXd> g(n, Eigen::VectorXd::Zero(ndof_ + 2 * bays_));
+  const int size = modes_ + 2 * bays_;
+  // Each wheel's static influence: the reduced window's response g_j to a unit load down at wheel j.
+  std::vector<Eigen::VectorXd> g(n);
   std::vector<int> element(n);
-  std::vector<track::Vector4> N(n);
-  std::vector<double> compliance(n), gap(n), P(n, 0.0);
+  std::vector<double> xi(n), compliance(n), gap(n), P(n, 0.0);
   for (std::size_t j = 0; j < n; ++j) {
-    double xi;
-    locate(speed_ * t + wheels_[j].x0, b0, element[j], xi);
-    N[j] = track::beam_shape(section_, h_, xi);
-    compliance[j] = track::local_compliance(section_, h_, xi);
-    g[j].segment<4>(2 * element[j]) = -N[j];
-    g[j] = statics_.solve(g[j]);
+    locate(speed_ * t + wheels_[j].x0, b0, element[j], xi[j]);
+    compliance[j] = compliance_at(element[j], xi[j]);
+    Eigen::VectorXd load = Eigen::VectorXd::Zero(size);
+    load.head(modes_) = -modes_data_->phi.middleRows(2 * element[j], 4).transpose() * track::beam_shape(section_, h_, xi[j]);
+    g[j] = modes_data_->statics.solve(load);
     gap[j] = wheels_[j].contact->rigid_compression(m, t, d);
   }
   // Flex(i, j): the deflection down at wheel i per newton down at wheel j.
   Eigen::MatrixXd flex(n, n);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) flex(i, j) = -N[i].dot(g[j].segment<4>(2 * element[i]));
+    for (std::size_t j = 0; j < n; ++j) flex(i, j) = -rail_at(g[j].data(), element[i], xi[i]);
   // The loads by Gauss–Seidel over the wheels, each a monotone scalar solve; the rail couples the
   // wheels of a bogie by a few per cent, so that the sweeps contract fast.
   for (int sweep = 0; sweep < 100; ++sweep) {
@@ -236,19 +286,16 @@ void RailWindow::rest_states(const Model& m, double t, const Data& d, double* x)
     }
     if (change <= 1e-13 * scale) break;
   }
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(ndof_ + 2 * bays_);
-  for (std::size_t j = 0; j < n; ++j) u += P[j] * g[j];
-  std::fill(x, x + 2 * ndof_ + 4 * bays_, 0.0);
-  for (int p = 0; p < nodes_; ++p) {
-    const int k = 2 * node_slot(p, b0);
-    x[u_ + k] = u[2 * p];
-    x[u_ + k + 1] = u[2 * p + 1];
-  }
+  Eigen::VectorXd rest = Eigen::VectorXd::Zero(size);
+  for (std::size_t j = 0; j < n; ++j) rest += P[j] * g[j];
+  std::fill(x, x + state_count(), 0.0);
+  std::copy(rest.data(), rest.data() + modes_, x + q_);
   for (int j = 0; j < bays_; ++j) {
     const int sb = bay_slot(j, b0);
-    x[z1_ + sb] = u[ndof_ + j];
-    x[z2_ + sb] = u[ndof_ + bays_ + j];
+    x[z1_ + sb] = rest[modes_ + j];
+    x[z2_ + sb] = rest[modes_ + bays_ + j];
   }
+  x[bay_] = b0;
 }
 
 std::complex<double> RailWindow::seat_stiffness(double omega) const {
@@ -310,13 +357,14 @@ void RailWindow::restarts(double t0, double t1, std::vector<double>& out) const 
 }
 
 void RailWindow::jump_states(const Model&, double t, double* x) const {
-  const int b0 = rear_bay(t);
+  const int b0 = bay_of(x) + 1;
   if (t != shift_time(b0 + rear_margin_)) return;  // another element's restart
-  // The bay that was the rearmost is the front one now: the rail ahead of the wheels, at rest.
-  for (int p = nodes_ - per_bay_; p < nodes_; ++p) {
-    const int k = 2 * node_slot(p, b0);
-    x[u_ + k] = x[u_ + k + 1] = x[ud_ + k] = x[ud_ + k + 1] = 0;
-  }
+  x[bay_] = b0;
+  // The rail's field moves back by a bay relative to the window, the new front bay at rest.
+  Eigen::Map<Eigen::VectorXd> q(x + q_, modes_), qd(x + qd_, modes_);
+  q = (modes_data_->shift * q).eval();
+  qd = (modes_data_->shift * qd).eval();
+  // The seat that was the rearmost is the front one now: the track ahead of the wheels, at rest.
   const int sb = bay_slot(bays_ - 1, b0);
   x[z1_ + sb] = x[z1d_ + sb] = x[z2_ + sb] = x[z2d_ + sb] = 0;
 }

@@ -47,7 +47,11 @@ const ParameterTable<TrackStructureSettings>& track_structure_parameters() {
                  "rail elements between two seats, even (4: the pinned–pinned band within 10 %, "
                  "docs/flexible-track.md)")
         .real("window_beyond_m", "m", 1, {3, 30}, &T::window_beyond,
-              "rail modelled beyond the outermost wheels of each window, at each end");
+              "rail modelled beyond the outermost wheels of each window, at each end")
+        .real("mode_cutoff_Hz", "Hz", 1, {500, 1e7}, &T::mode_cutoff,
+              "the rail's modes (on its pads, the seats held) a window keeps: those below; the rest enter at the "
+              "wheels as their static compliance (docs/flexible-track.md); above the mesh's highest mode: all of "
+              "them, the finite-element rail itself");
   }();
   return t;
 }

@@ -83,6 +83,7 @@ struct TrackStructureSettings {
   double bed_shear_damping = 80e3;        ///< N·s/m
   int elements_per_bay = 4;               ///< rail elements between two seats (even)
   double window_beyond = 7.0;             ///< rail modelled beyond the outermost wheels of a window, m
+  double mode_cutoff = 4000;              ///< the rail's modes kept in a window: those below, Hz
 };
 
 /// Short-wave roughness of the rails and the wheels (`roughness.*`, docs/roughness.md); `none`: smooth.
