@@ -936,6 +936,7 @@ std::vector<KeyCase> key_cases() {
       {"track_structure.subgrade_damping_kNs_per_m", "40", {}, [](const Scenario& s) { return s.track_structure.subgrade_damping == 40e3; }, "40"},
       {"track_structure.bed_shear_stiffness_MN_per_m", "50", {}, [](const Scenario& s) { return s.track_structure.bed_shear_stiffness == 50e6; }, "50"},
       {"track_structure.bed_shear_damping_kNs_per_m", "60", {}, [](const Scenario& s) { return s.track_structure.bed_shear_damping == 60e3; }, "60"},
+      {"track_structure.mode_cutoff_Hz", "3000", {}, [](const Scenario& s) { return s.track_structure.mode_cutoff == 3000; }, "3000"},
       {"track_structure.elements_per_bay", "6", {}, [](const Scenario& s) { return s.track_structure.elements_per_bay == 6; }, "6"},
       {"track_structure.window_beyond_m", "10", {}, [](const Scenario& s) { return s.track_structure.window_beyond == 10; }, "10"},
   };
