@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include "hstdyn/analysis/spectral.hpp"
@@ -41,8 +42,8 @@ track::RailSection chn60() { return track::rail_section(TrackStructureSettings{}
 //   P(s) = EI κGA s² + [(k_f − mω²) EI − κGA ρI ω²] s + (k_f − mω²)(κGA − ρI ω²);
 // with P's roots s_j and κ_j = √(−s_j) (Re κ_j > 0), the inverse transform is
 //   w(x) = Σ_j A_j e^{−κ_j |x|}/(2 κ_j),   A_j = (EI s_j + κGA − ρI ω²)/(EI κGA (s_j − s_k)).
-C continuous_beam(const track::RailSection& r, C kf, double omega, double x) {
-  const double w2 = omega * omega;
+C continuous_beam(const track::RailSection& r, C kf, C omega, double x) {
+  const C w2 = omega * omega;
   const C a = r.kGA - r.rotary_inertia * w2, b = kf - r.mass * w2;
   const C A = r.EI * r.kGA, B = b * r.EI - r.kGA * r.rotary_inertia * w2, Cc = b * a;
   const C root = std::sqrt(B * B - 4.0 * A * Cc);
@@ -196,6 +197,68 @@ TEST(FlexibleTrack, TheStaticDeflectionIsTheContinuousBeamsUnderTheBogie) {
                         s["wheel3_fn"][0] * continuous_beam(r, ks / t.seat_spacing, 0, wheelbase).real());
   std::printf("rail under wheel 1: %.4f mm (continuous beam %.4f mm)\n", s["rail1_deflection"][0] * 1e3, want * 1e3);
   EXPECT_NEAR(s["rail1_deflection"][0], want, 0.02 * std::abs(want));
+}
+
+TEST(FlexibleTrack, TheWheelsetsRingOnTheTrackAtTheP2Frequency) {
+  // The wheelsets kicked down together at walking pace on the ballasted track: each wheel, its
+  // unsprung mass M (half the wheelset and one axle box) on Hertz in series with the rail under both
+  // loads of its bogie's rail, α(0) + α(2a), held by the primary spring and damper k₁, c₁ to a frame
+  // that stays still at these frequencies, rings at the root of
+  // M ω² − k₁ − iω c₁ − 1/(α(0, ω) + α(2a, ω) + 1/k_H) = 0:
+  // its real part, against the frequency of the wheelset's swing after the faster mode has died: the
+  // linear prediction v_{k+1} = a₁ v_k + a₂ v_{k−1} + c of its velocity at 2 kHz, whose roots are
+  // e^{(−σ ± iω)Δt} (c takes the slow drift of the frames above).
+  const Scenario sc = test::healthy_scenario({"speed_kmh=1", "track.model=flexible", "track.enabled=false",
+                                              "track.runin_m=0", "track_structure.bed_shear_stiffness_MN_per_m=0",
+                                              "track_structure.bed_shear_damping_kNs_per_m=0"});
+  const Simulation sim = make_simulation(sc);
+  const Model& m = sim.model();
+  const int n = m.nq;
+  Eigen::VectorXd y0 = Eigen::VectorXd::Zero(m.state_size());
+  y0.head(n) = sim.statics().q;
+  y0.tail(m.nx) = sim.statics().x;
+  for (int w = 1; w <= 4; ++w) y0[n + m.bodies[static_cast<std::size_t>(Model::wheelset(w))].index[kZ]] = -0.01;
+  const int z = m.bodies[static_cast<std::size_t>(Model::wheelset(1))].index[kZ];
+  std::vector<double> swing;  // the wheelset's velocity from 60 ms on, m/s
+  const double rate = 2000;
+  sim.integrate(y0, 0.3, rate, [&](double t, const Eigen::VectorXd& y) {
+    if (t >= 0.06) swing.push_back(y[n + z]);
+  });
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(swing.size() - 2), 3);
+  Eigen::VectorXd next(A.rows());
+  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    A.row(k) << swing[i + 1], swing[i], 1.0;
+    next[k] = swing[i + 2];
+  }
+  const Eigen::Vector3d a = A.colPivHouseholderQr().solve(next);
+  const C root = 0.5 * (a[0] + std::sqrt(C(a[0] * a[0] + 4 * a[1])));
+  const double f = std::abs(std::arg(root)) * rate / (2 * kPi), sigma = -std::log(std::abs(root)) * rate;
+  // The closed form's root by Newton in complex ω from 2π·40 Hz.
+  const VehicleParams& v = sc.vehicle;
+  const double M = v.wheelset.mass / 2 + v.axlebox.mass, k1 = test::primary(v).kz, c1 = test::primary(v).cz;
+  const double P = sim.statics().wheel_load[0], kH = 1.5 * P / (v.contact.G * std::cbrt(P * P));
+  const TrackStructureSettings& t = sc.track_structure;
+  const track::RailSection r = track::rail_section(t);
+  const auto residual = [&](C w) {
+    // A seat's chain, e^{iωt}: pad, seat mass, bed, bed mass, subgrade; smeared over the spacing.
+    const C i(0, 1), p = t.pad_stiffness + i * w * t.pad_damping, b = t.bed_stiffness + i * w * t.bed_damping,
+            g = t.subgrade_stiffness + i * w * t.subgrade_damping;
+    const C below2 = g - t.bed_mass * w * w, below1 = b * below2 / (b + below2) - t.seat_mass * w * w;
+    const C kf = p * below1 / (p + below1) / t.seat_spacing;
+    return M * w * w - k1 - i * w * c1 - 1.0 / (continuous_beam(r, kf, w, 0) + continuous_beam(r, kf, w, 2 * v.semi_wheelbase) +
+                                   1 / kH);
+  };
+  C w(2 * kPi * 40, 10);
+  for (int i = 0; i < 50; ++i) {
+    const double h = 1e-4 * std::abs(w);
+    w -= residual(w) / ((residual(w + h) - residual(w - h)) / (2 * h));
+  }
+  const double want = w.real() / (2 * kPi);
+  std::printf("the wheelsets ring at %.2f Hz, decaying at %.1f/s; the closed form's root %.2f Hz, %.1f/s\n", f, sigma,
+              want, w.imag());
+  EXPECT_NEAR(f, want, 0.02 * want);
+  EXPECT_NEAR(sigma, w.imag(), 0.15 * w.imag());
 }
 
 TEST(FlexibleTrack, TheEnergyChangesByTheMovingLoadsWorkAlone) {
