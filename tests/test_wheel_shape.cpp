@@ -305,6 +305,28 @@ TEST(WheelShape, Full3dSeesThePolygonAsTheVerticalModelDoes) {
   EXPECT_NEAR(force, want.wheel_force, 0.01 * want.wheel_force);
 }
 
+TEST(WheelShape, AFlatIsNotSteppedOverOnASmoothRail) {
+  // A 40 mm flat at 300 km/h on a smooth rigid track passes in 0.5 ms, where nothing else makes the
+  // integrator step short: its edges are breakpoints. The wheel force's peaks and dips against the
+  // same run with every step at most 20 µs.
+  const auto run = [](const std::string& max_step) {
+    const Scenario sc = test::healthy_scenario(
+        {"speed_kmh=300", "duration_s=0.3", "track.enabled=false", "track.runin_m=10", "output.channels=[wheel1_fn]",
+         "wheel_defects=[{kind: flat, wheel: 1, length_mm: 40}]", "solver.max_step_s=" + max_step});
+    test::MemorySink s;
+    make_simulation(sc).run(s);
+    const std::vector<double>& f = s["wheel1_fn"];
+    return std::make_pair(*std::max_element(f.begin(), f.end()), *std::min_element(f.begin(), f.end()));
+  };
+  const auto [peak, dip] = run("0");
+  const auto [peak_short, dip_short] = run("2e-5");
+  std::printf("wheel force from %.0f to %.0f N (steps of at most 20 µs: %.0f to %.0f N)\n", dip, peak, dip_short,
+              peak_short);
+  EXPECT_NEAR(peak, peak_short, 0.02 * peak_short);
+  EXPECT_EQ(dip, dip_short);  // the wheel leaves the rail in both
+  EXPECT_GT(peak, 1.1 * static_wheel_load(test::healthy_scenario().vehicle));  // the impact is there
+}
+
 TEST(WheelShape, WithoutARunInTheWheelsAreOutOfRoundFromTheStart) {
   // runin_m 0: no fade; the record's first sample sees the polygon at θ = 0, A cos(−phase), on every
   // wheel, the trailing one included.

@@ -111,6 +111,19 @@ WheelShape::Deviation WheelShape::at(double theta, double s) const {
   return d;
 }
 
+void WheelShape::flat_edges(double t0, double t1, double spin, std::vector<double>& out) const {
+  if (flats_.empty() || !(spin > 0)) return;
+  constexpr double kTurn = 2 * std::numbers::pi;
+  for (const Flat& f : flats_)
+    for (const double edge : {f.centre - f.half_angle, f.centre + f.half_angle})
+      // Ω t = edge + 2π k for the integers k that fall in (t0, t1].
+      for (double k = std::floor((spin * t0 - edge) / kTurn);; ++k) {
+        const double t = (edge + kTurn * k) / spin;
+        if (t > t1) break;
+        if (t > t0) out.push_back(t);
+      }
+}
+
 bool wheel_defect_key_applies(const WheelDefectSettings& d, std::string_view sub) {
   const bool flat = d.kind == WheelDefectKind::flat;
   if (sub == "order") return d.kind == WheelDefectKind::polygon;

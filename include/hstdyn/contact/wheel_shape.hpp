@@ -57,6 +57,11 @@ class WheelShape {
   /// w(θ) and dw/dθ weighted by the run-in at track position s.
   Deviation at(double theta, double s) const;
 
+  /// Appends the times in (t0, t1] (s) at which a flat's edges reach the contact, the wheel turning at
+  /// θ = Ω t (Ω = `spin`, rad/s): a flat passes in L/V, which a step of the smooth running before it
+  /// would step across (the contacts' breakpoints).
+  void flat_edges(double t0, double t1, double spin, std::vector<double>& out) const;
+
  private:
   struct Harmonic {
     int order;

@@ -83,6 +83,10 @@ class SpatialWheelRail final : public WheelRailContact {
   /// F·u̇ + M·(φ̇, β̇, ψ̇): the power on the wheelset's coordinates (the prescribed spin Ω and forward
   /// speed V excluded).
   double power(const Model& m, double t, const Data& d) const override;
+  /// A flat's edges at the contact at the nominal spin (contact/wheel_shape.hpp).
+  void breakpoints(double t0, double t1, std::vector<double>& out) const override {
+    s_.shape.flat_edges(t0, t1, spin_, out);
+  }
   std::string name() const override;
   std::vector<ElementOutput> outputs() const override;
   double load(const Data& d) const override { return output_slot(d)[3]; }
