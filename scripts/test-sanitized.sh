@@ -24,6 +24,10 @@ long+='|^Stability\.(NonlinearCriticalSpeedBelowTheLinearOne|RunSummaryFlagsHunt
 long+='|^Full3d\.(LeftRightSymmetry|UndampedWithoutCreepConservesEnergy|SteadyCurvingForceBalance|RigidBogieWavelengthWithCreepRatio|KlingelWavelengthOfAFreeWheelset|RunsShareTheirContactTables|LockedLaterallyIsTheVerticalModel)$'
 long+='|^(Faults\.EachLineInItsOwnBoxAsInItsRunAlone|Curves\.TransitionRunSettlesOnTheSteadyCurvingState|Presets\.RunInTheVerticalModelWithTheFaultyBearing|Energy\.UndampedModelConservesTotalEnergy)$'
 long+='|^(RunningSafety\.(CountsContactsBeyondTheTables|CentredCarIsSafe)|PaperDefectChannels\..*|RollerDefectChannels\..*)$'
+# the flexible track's runs at speed (its window's moves and its modes against every mode; the short
+# ones, statics, energy and the P2 ring, stay),
+# (no group of its own: CMake's regular expressions hold ten at most)
+long+='|^FlexibleTrack\.TheWindowsLengthAndItsRelabellingsLeaveTheWheelForceAsItIs$|^FlexibleTrack\.TheModesLeftOutChangeTheResponseLittle$'
 # the track generator's statistics over 13 km records and the SciPy references (physics against an
 # independent integrator),
 long+='|^Generator\.MeanSquareMatchesIntegralOfPsd$|^reference_scipy_|^MultiPointContact\.(StaticsConvergeOnTheCurvesAtTheTablesSteps|TheDefaultIsMultiInACurve)$'
