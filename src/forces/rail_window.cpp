@@ -61,9 +61,9 @@ RailWindow::RailWindow(std::string name, const TrackStructureSettings& s, double
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const Modes>> cache;
   char key[512];
-  std::snprintf(key, sizeof key, "%d %d %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a", bays_, per_bay_,
+  std::snprintf(key, sizeof key, "%d %d %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a %a", bays_, per_bay_,
                 section_.EI, section_.kGA, section_.mass, section_.rotary_inertia, d_, beta_, kp_, cp_, m1_, kb_, cb_,
-                m2_, kg_, cg_, kw_, cw_, s.mode_cutoff, 0.0);
+                m2_, kg_, cg_, kw_, cw_, s.mode_cutoff);
   {
     const std::lock_guard<std::mutex> lock(mutex);
     modes_data_ = cache[key].lock();
